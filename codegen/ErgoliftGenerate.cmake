@@ -1,0 +1,38 @@
+# ergolift_generate(NAME <name> SCENARIO <file>)
+#
+# Runs ergolift-codegen on a scenario at build time and defines the INTERFACE target
+# ergolift_gen_<name>, whose include folder holds
+#   ergolift/gen/<name>/<agent>/{model,forward_kinematics,jacobians,jdot_nu,mass_matrix,
+#                                bias_forces,gravity_torques,center_of_mass,
+#                                centroidal_momentum}.hpp   for agent in robot, human, object
+#   ergolift/gen/<name>/scenario.hpp
+# The generator writes a depfile naming the scenario and every URDF it read, so editing
+# any of them regenerates; it rewrites only files whose content changed.
+set(ERGOLIFT_GENERATED_AGENTS robot human object)
+set(ERGOLIFT_GENERATED_ALGORITHMS model forward_kinematics jacobians jdot_nu mass_matrix
+    bias_forces gravity_torques center_of_mass centroidal_momentum)
+
+function(ergolift_generate)
+  cmake_parse_arguments(GEN "" "NAME;SCENARIO" "" ${ARGN})
+  set(root ${CMAKE_BINARY_DIR}/generated/${GEN_NAME})
+  set(out ${root}/ergolift/gen/${GEN_NAME})
+  set(outputs ${out}/scenario.hpp)
+  foreach(agent IN LISTS ERGOLIFT_GENERATED_AGENTS)
+    foreach(algo IN LISTS ERGOLIFT_GENERATED_ALGORITHMS)
+      list(APPEND outputs ${out}/${agent}/${algo}.hpp)
+    endforeach()
+  endforeach()
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND ergolift-codegen ${GEN_SCENARIO} -o ${root} --name ${GEN_NAME}
+            --depfile ${root}/${GEN_NAME}.d
+    DEPENDS ergolift-codegen ${GEN_SCENARIO}
+    DEPFILE ${root}/${GEN_NAME}.d
+    COMMENT "Generating kernels for scenario ${GEN_NAME}"
+    VERBATIM)
+  add_custom_target(ergolift_gen_${GEN_NAME}_files DEPENDS ${outputs})
+  add_library(ergolift_gen_${GEN_NAME} INTERFACE)
+  add_dependencies(ergolift_gen_${GEN_NAME} ergolift_gen_${GEN_NAME}_files)
+  target_include_directories(ergolift_gen_${GEN_NAME} INTERFACE ${root})
+  target_link_libraries(ergolift_gen_${GEN_NAME} INTERFACE ergolift_core)
+endfunction()

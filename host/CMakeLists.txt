@@ -1,0 +1,2 @@
+# Host programs and libraries: planner, perception, stream, sim, the ergolift CLI.
+ergolift_add_subdirectories()

@@ -1,0 +1,1 @@
+ergolift_add_subdirectories()
