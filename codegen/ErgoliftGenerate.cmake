@@ -1,4 +1,4 @@
-# ergolift_generate(NAME <name> SCENARIO <file>)
+# ergolift_generate(NAME <name> SCENARIO <file> [AGENTS robot human object])
 #
 # Runs ergolift-codegen on a scenario at build time and defines the INTERFACE target
 # ergolift_gen_<name>, whose include folder holds
@@ -13,11 +13,14 @@ set(ERGOLIFT_GENERATED_ALGORITHMS model forward_kinematics jacobians jdot_nu mas
     bias_forces gravity_torques center_of_mass centroidal_momentum)
 
 function(ergolift_generate)
-  cmake_parse_arguments(GEN "" "NAME;SCENARIO" "" ${ARGN})
+  cmake_parse_arguments(GEN "" "NAME;SCENARIO" "AGENTS" ${ARGN})
+  if(NOT GEN_AGENTS)
+    set(GEN_AGENTS ${ERGOLIFT_GENERATED_AGENTS})
+  endif()
   set(root ${CMAKE_BINARY_DIR}/generated/${GEN_NAME})
   set(out ${root}/ergolift/gen/${GEN_NAME})
   set(outputs ${out}/scenario.hpp)
-  foreach(agent IN LISTS ERGOLIFT_GENERATED_AGENTS)
+  foreach(agent IN LISTS GEN_AGENTS)
     foreach(algo IN LISTS ERGOLIFT_GENERATED_ALGORITHMS)
       list(APPEND outputs ${out}/${agent}/${algo}.hpp)
     endforeach()

@@ -1,0 +1,14 @@
+#pragma once
+// A human-readable summary of a scenario's coupled model.
+#include <ostream>
+#include <vector>
+
+#include "ergolift/codegen/model_ir.hpp"
+#include "ergolift/codegen/scenario.hpp"
+
+namespace ergolift::codegen {
+
+void print_summary(std::ostream& out, const Scenario& scenario,
+                   const std::vector<ModelIR>& models);
+
+}  // namespace ergolift::codegen

@@ -1,0 +1,327 @@
+#include "ergolift/codegen/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+namespace ergolift::codegen {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Formats "<file>:<line>: <field>: <message>" so that every error is one line that
+// names the file, the field and the value.
+class Reader {
+ public:
+  explicit Reader(std::string path) : path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
+                         const std::string& message) const {
+    std::ostringstream out;
+    out << path_;
+    if (node.IsDefined() && node.Mark().line >= 0) out << ":" << node.Mark().line + 1;
+    out << ": " << field << ": " << message;
+    throw InputError(out.str());
+  }
+
+  // Rejects every key of a map that is not in `allowed`.
+  void only_keys(const YAML::Node& node, const std::string& field,
+                 std::initializer_list<const char*> allowed) const {
+    if (!node.IsMap()) fail(node, field, "expected a map");
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      bool known = false;
+      for (const char* a : allowed) known = known || key == a;
+      if (!known) fail(kv.first, field, "unknown key '" + key + "'");
+    }
+  }
+
+  YAML::Node required(const YAML::Node& node, const std::string& field,
+                      const char* key) const {
+    YAML::Node child = node[key];
+    if (!child.IsDefined() || child.IsNull())
+      fail(node, field, std::string("missing required key '") + key + "'");
+    return child;
+  }
+
+  std::string string(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a string");
+    std::string value = node.as<std::string>();
+    if (value.empty()) fail(node, field, "empty string");
+    return value;
+  }
+
+  double number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(node, field, "expected a number");
+    double value = 0.0;
+    if (!YAML::convert<double>::decode(node, value) || !std::isfinite(value))
+      fail(node, field, "not a finite number ('" + node.Scalar() + "')");
+    return value;
+  }
+
+  bool boolean(const YAML::Node& node, const std::string& field) const {
+    bool value = false;
+    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
+      fail(node, field, "expected true or false");
+    return value;
+  }
+
+  std::vector<double> numbers(const YAML::Node& node, const std::string& field) const {
+    std::vector<double> values;
+    if (node.IsScalar()) {
+      values.push_back(number(node, field));
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i)
+        values.push_back(number(node[i], field + "[" + std::to_string(i) + "]"));
+    } else {
+      fail(node, field, "expected a number or a list of numbers");
+    }
+    return values;
+  }
+
+  Eigen::Vector3d vector3(const YAML::Node& node, const std::string& field) const {
+    const std::vector<double> v = numbers(node, field);
+    if (v.size() != 3) fail(node, field, "expected 3 numbers, got " + std::to_string(v.size()));
+    return {v[0], v[1], v[2]};
+  }
+
+  std::array<double, 2> interval(const YAML::Node& node, const std::string& field) const {
+    const std::vector<double> v = numbers(node, field);
+    if (v.size() != 2) fail(node, field, "expected [min, max]");
+    if (!(v[0] < v[1]))
+      fail(node, field, "min must be below max ([" + std::to_string(v[0]) + ", " +
+                            std::to_string(v[1]) + "])");
+    return {v[0], v[1]};
+  }
+
+  std::vector<std::string> strings(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence()) fail(node, field, "expected a list of names");
+    std::vector<std::string> out;
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string item = field + "[" + std::to_string(i) + "]";
+      std::string name = string(node[i], item);
+      if (!seen.insert(name).second) fail(node[i], item, "duplicate name '" + name + "'");
+      out.push_back(std::move(name));
+    }
+    return out;
+  }
+
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+AgentSpec read_agent(const Reader& r, const YAML::Node& node, const std::string& name,
+                     const fs::path& folder) {
+  const std::string field = "agents." + name;
+  r.only_keys(node, field,
+              {"urdf", "base", "floating_base", "driven_joints", "held_joints", "frames",
+               "mass"});
+  AgentSpec agent;
+  agent.name = name;
+  const YAML::Node urdf = r.required(node, field, "urdf");
+  const fs::path urdf_path = r.string(urdf, field + ".urdf");
+  agent.urdf = (urdf_path.is_absolute() ? urdf_path : folder / urdf_path).lexically_normal();
+  if (!fs::is_regular_file(agent.urdf))
+    r.fail(urdf, field + ".urdf", "no such file '" + agent.urdf + "'");
+  agent.base = r.string(r.required(node, field, "base"), field + ".base");
+  if (node["floating_base"])
+    agent.floating_base = r.boolean(node["floating_base"], field + ".floating_base");
+  if (node["driven_joints"])
+    agent.driven_joints = r.strings(node["driven_joints"], field + ".driven_joints");
+  if (const YAML::Node held = node["held_joints"]) {
+    if (!held.IsMap()) r.fail(held, field + ".held_joints", "expected a map joint: value");
+    for (const auto& kv : held) {
+      const std::string joint = kv.first.as<std::string>();
+      const double value = r.number(kv.second, field + ".held_joints." + joint);
+      for (const auto& d : agent.driven_joints)
+        if (d == joint)
+          r.fail(kv.first, field + ".held_joints",
+                 "joint '" + joint + "' is both driven and held");
+      agent.held_joints.emplace_back(joint, value);
+    }
+  }
+  if (const YAML::Node frames = node["frames"]) {
+    if (!frames.IsSequence()) r.fail(frames, field + ".frames", "expected a list");
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const std::string f = field + ".frames[" + std::to_string(i) + "]";
+      r.only_keys(frames[i], f, {"name", "link", "xyz", "rpy"});
+      ExtraFrame frame;
+      frame.name = r.string(r.required(frames[i], f, "name"), f + ".name");
+      frame.link = r.string(r.required(frames[i], f, "link"), f + ".link");
+      if (frames[i]["xyz"]) frame.xyz = r.vector3(frames[i]["xyz"], f + ".xyz");
+      if (frames[i]["rpy"]) frame.rpy = r.vector3(frames[i]["rpy"], f + ".rpy");
+      agent.frames.push_back(frame);
+    }
+  }
+  if (node["mass"]) {
+    const double mass = r.number(node["mass"], field + ".mass");
+    if (!(mass > 0.0)) r.fail(node["mass"], field + ".mass", "must be positive");
+    agent.mass = mass;
+  }
+  return agent;
+}
+
+Contact read_contact(const Reader& r, const YAML::Node& node, const std::string& field,
+                     const Scenario& scenario) {
+  r.only_keys(node, field,
+              {"name", "type", "agent", "frame", "object", "friction", "torsional_friction",
+               "min_normal_force", "sole", "normal"});
+  Contact c;
+  c.name = r.string(r.required(node, field, "name"), field + ".name");
+  const YAML::Node type = r.required(node, field, "type");
+  const std::string kind = r.string(type, field + ".type");
+  if (kind == "foot") {
+    c.kind = ContactKind::foot;
+  } else if (kind == "grasp") {
+    c.kind = ContactKind::grasp;
+    c.min_normal_force = 20.0;  // the paper's grasp compression
+  } else {
+    r.fail(type, field + ".type", "expected foot or grasp, got '" + kind + "'");
+  }
+  const YAML::Node agent = r.required(node, field, "agent");
+  c.agent = r.string(agent, field + ".agent");
+  if (!scenario.find_agent(c.agent))
+    r.fail(agent, field + ".agent", "no agent named '" + c.agent + "'");
+  c.frame = r.string(r.required(node, field, "frame"), field + ".frame");
+  if (c.kind == ContactKind::grasp) {
+    const YAML::Node object = r.required(node, field, "object");
+    r.only_keys(object, field + ".object", {"agent", "frame"});
+    const YAML::Node other = r.required(object, field + ".object", "agent");
+    c.other_agent = r.string(other, field + ".object.agent");
+    if (!scenario.find_agent(c.other_agent))
+      r.fail(other, field + ".object.agent", "no agent named '" + c.other_agent + "'");
+    if (c.other_agent == c.agent)
+      r.fail(other, field + ".object.agent", "a grasp joins two different agents");
+    c.other_frame =
+        r.string(r.required(object, field + ".object", "frame"), field + ".object.frame");
+  } else if (node["object"]) {
+    r.fail(node["object"], field + ".object", "a foot contact touches the ground");
+  }
+  auto positive = [&](const char* key, double& value, bool allow_zero) {
+    if (!node[key]) return;
+    value = r.number(node[key], field + "." + key);
+    if (value < 0.0 || (!allow_zero && value == 0.0))
+      r.fail(node[key], field + "." + key,
+             std::string("must be ") + (allow_zero ? "non-negative" : "positive") + " (" +
+                 node[key].Scalar() + ")");
+  };
+  positive("friction", c.friction, false);
+  positive("torsional_friction", c.torsional_friction, true);
+  positive("min_normal_force", c.min_normal_force, true);
+  if (const YAML::Node sole = node["sole"]) {
+    r.only_keys(sole, field + ".sole", {"x", "y"});
+    c.sole_x = r.interval(r.required(sole, field + ".sole", "x"), field + ".sole.x");
+    c.sole_y = r.interval(r.required(sole, field + ".sole", "y"), field + ".sole.y");
+  }
+  if (node["normal"]) {
+    c.normal = r.vector3(node["normal"], field + ".normal");
+    if (c.normal.norm() < 1e-9) r.fail(node["normal"], field + ".normal", "zero vector");
+    c.normal.normalize();
+  }
+  return c;
+}
+
+}  // namespace
+
+const std::map<std::string, std::vector<double>>& default_parameters() {
+  // The paper's values (Rapetti et al., ICRA 2023) and, where the paper gives none, the
+  // authors' released configuration; see models/scenarios/README.md for each one.
+  static const std::map<std::string, std::vector<double>> defaults{
+      {"control_period", {0.001}},
+      {"robot_momentum_gain", {50, 50, 100, 0.25, 0.25, 0.25}},
+      {"object_pose_kp", {50, 50, 100, 1.25, 2.5, 1.25}},
+      {"object_pose_kd", {14.142135623730951, 14.142135623730951, 20, 2.23606797749979,
+                          3.1622776601683795, 2.23606797749979}},
+      {"robot_postural_kp", {50}},
+      {"robot_postural_kd", {14.142135623730951}},
+      {"torque_weight_robot", {1}},
+      {"torque_weight_human", {1}},
+      {"human_foot_wrench_weight", {1}},
+      {"advancement_gain", {3000}},
+      {"advancement_max_step", {0.5}},
+      {"reference_heights", {0.35, 0.75}},
+      {"planner_torque_weight_robot", {1}},
+      {"planner_torque_weight_human", {10}},
+  };
+  return defaults;
+}
+
+const AgentSpec* Scenario::find_agent(const std::string& agent_name) const {
+  for (const auto& a : agents)
+    if (a.name == agent_name) return &a;
+  return nullptr;
+}
+
+double Scenario::parameter(const std::string& key) const {
+  const auto it = parameters.find(key);
+  if (it == parameters.end() || it->second.size() != 1)
+    throw InputError(path + ": parameters." + key + ": not a scalar parameter");
+  return it->second.front();
+}
+
+Scenario load_scenario(const std::string& path) {
+  const Reader r(path);
+  if (!fs::is_regular_file(path)) throw InputError(path + ": cannot open the scenario file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream out;
+    out << path << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
+    throw InputError(out.str());
+  }
+  if (!root.IsMap()) r.fail(root, "(top level)", "expected a map");
+  r.only_keys(root, "(top level)", {"name", "gravity", "agents", "contacts", "parameters"});
+
+  Scenario s;
+  s.path = path;
+  s.name = root["name"] ? r.string(root["name"], "name") : fs::path(path).stem().string();
+  for (char ch : s.name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
+      r.fail(root["name"], "name", "must be a C++ identifier ('" + s.name + "')");
+  if (root["gravity"]) s.gravity = r.vector3(root["gravity"], "gravity");
+
+  const YAML::Node agents = r.required(root, "(top level)", "agents");
+  r.only_keys(agents, "agents", {"robot", "human", "object"});
+  const fs::path folder = fs::path(path).parent_path();
+  for (const char* name : {"robot", "human", "object"})
+    if (agents[name]) s.agents.push_back(read_agent(r, agents[name], name, folder));
+  if (s.agents.empty()) r.fail(agents, "agents", "no agent");
+
+  if (const YAML::Node contacts = root["contacts"]) {
+    if (!contacts.IsSequence()) r.fail(contacts, "contacts", "expected a list");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      const std::string field = "contacts[" + std::to_string(i) + "]";
+      Contact c = read_contact(r, contacts[i], field, s);
+      if (!names.insert(c.name).second)
+        r.fail(contacts[i], field + ".name", "duplicate contact '" + c.name + "'");
+      s.contacts.push_back(std::move(c));
+    }
+  }
+
+  s.parameters = default_parameters();
+  if (const YAML::Node params = root["parameters"]) {
+    if (!params.IsMap()) r.fail(params, "parameters", "expected a map");
+    for (const auto& kv : params) {
+      const std::string key = kv.first.as<std::string>();
+      const auto it = s.parameters.find(key);
+      if (it == s.parameters.end()) r.fail(kv.first, "parameters", "unknown key '" + key + "'");
+      std::vector<double> value = r.numbers(kv.second, "parameters." + key);
+      if (key != "reference_heights" && value.size() != it->second.size())
+        r.fail(kv.second, "parameters." + key,
+               "expected " + std::to_string(it->second.size()) + " values, got " +
+                   std::to_string(value.size()));
+      it->second = std::move(value);
+    }
+  }
+  return s;
+}
+
+}  // namespace ergolift::codegen
