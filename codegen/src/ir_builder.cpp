@@ -80,12 +80,13 @@ SpatialInertia link_inertia(const ModelIR& ir, const urdf::Link& link) {
     if (I.norm() > 0.0) fail("zero mass with a non-zero inertia tensor");
     return s;
   }
-  // Physical consistency: positive definite, principal moments obey the triangle
-  // inequality (each is at most the sum of the other two).
+  // Physical consistency: no negative principal moment, and each principal moment at most
+  // the sum of the other two (triangle inequality). A zero tensor with a positive mass is
+  // a point mass, which real models use for sensor and marker links.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
   const Eigen::Vector3d d = eig.eigenvalues();
   const double tol = 1e-9 * std::max(1e-12, d.cwiseAbs().maxCoeff());
-  if (d.minCoeff() <= 0.0) {
+  if (d.minCoeff() < -tol) {
     std::ostringstream out;
     out << "inertia is not positive definite (principal moments " << d.transpose() << ")";
     fail(out.str());
@@ -232,6 +233,18 @@ class TreeBuilder {
   std::map<std::string, double> held_;
 };
 
+// urdfdom accepts a link that is the child of two joints (a closed loop) and then links it
+// into two child lists; a tree needs exactly one parent per link.
+void reject_loops(const std::string& path, const urdf::ModelInterface& model) {
+  std::map<std::string, std::string> parent_joint;
+  for (const auto& [name, joint] : model.joints_) {
+    const auto [it, fresh] = parent_joint.emplace(joint->child_link_name, name);
+    if (!fresh)
+      throw InputError(path + ": link '" + joint->child_link_name + "' is the child of joints '" +
+                       it->second + "' and '" + name + "': closed kinematic loops are not supported");
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw InputError(path + ": cannot open the URDF file");
@@ -244,6 +257,7 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& path) {
   if (!model)
     throw InputError(path + ": not a valid URDF: " +
                      (handler.first_error.empty() ? "parse failed" : handler.first_error));
+  reject_loops(path, *model);
   return model;
 }
 

@@ -51,8 +51,8 @@ struct Contact {
   double min_normal_force = 10.0;          // N
   std::array<double, 2> sole_x{-0.07, 0.12};   // CoP rectangle in the contact frame (m)
   std::array<double, 2> sole_y{-0.045, 0.05};
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // grasp: direction into the object,
-                                                      // in the contact frame
+  // grasp: direction of the compression the hand applies, in the object's handle frame
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
 };
 
 struct Scenario {
