@@ -277,7 +277,10 @@ Scenario load_scenario(const std::string& path) {
     throw InputError(out.str());
   }
   if (!root.IsMap()) r.fail(root, "(top level)", "expected a map");
-  r.only_keys(root, "(top level)", {"name", "gravity", "agents", "contacts", "parameters"});
+  // `drives` (the CAN bus plan and per-joint drive scaling) belongs to the robot computer
+  // and is read by firmware/platform; the generator only lets it through.
+  r.only_keys(root, "(top level)",
+              {"name", "gravity", "agents", "contacts", "parameters", "drives"});
 
   Scenario s;
   s.path = path;

@@ -16,7 +16,9 @@ struct QpSizes {
   int equalities = 0;    // the force tasks: 6 per agent (momentum or object pose)
   int inequalities = 0;  // the contact wrench cones
 };
-inline constexpr int kConeRowsPerContact = 17;  // 16 (closed-form rectangle CWC) + min normal
+// 16 rows of the closed-form contact wrench cone of a rectangle (Caron, Pham, Nakamura,
+// ICRA 2015), the minimum normal force, and the two rows of the torsional friction bound.
+inline constexpr int kConeRowsPerContact = 19;
 QpSizes qp_sizes(const Scenario& scenario);
 
 // Relative path (from the output root) -> file content.
