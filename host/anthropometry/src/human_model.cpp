@@ -11,7 +11,8 @@
 // Masses, centres of mass along the segment axis and radii of gyration are de Leva's for the
 // chosen sex. The shapes (boxes, cylinders, a sphere) are for display and collision only:
 // trunk boxes and limb cylinders are sized from the segment mass at 1000 kg/m^3 and the
-// segment length; the inertias come from the radii of gyration, not from the shapes.
+// segment length; the inertias come from the radii of gyration, not from the shapes. The
+// foot's shape is the sole of the person's shoe: the foot plus 15 mm all around.
 //
 // Kinematics. At zero joint positions the person stands upright, x forward, z up, y to the
 // left, arms hanging with the palms facing the thighs; every link frame is then parallel to
@@ -48,6 +49,7 @@ constexpr double hip_half_width_fraction = 0.050; // half the distance of the hi
 constexpr double trunk_depth_ratio = 0.65;        // depth / width of the trunk boxes
 constexpr double heel_to_ankle_fraction = 0.22;   // of foot length
 constexpr double foot_width_ratio = 0.38;         // of foot length
+constexpr double shoe_margin_m = 0.015;           // the shoe's sole beyond the foot, each side
 constexpr double hand_width_ratio = 0.95;         // of the wrist to 3rd metacarpale length
 
 struct Vec3 {
@@ -305,9 +307,11 @@ class Builder {
       revolute(p + "ankle_roll", p + "ankle_f1", p + "foot", {}, {s, 0, 0}, -20, 35, 60, 10);
       Link& fo = segment(p + "foot", m_fo, {heel_x + l_fo * FO.com_fraction, 0, -h_ankle / 2},
                          inertia(FO, m_fo, l_fo, foot_axes));
-      fo.shapes.push_back(
-          {ShapeKind::box, {l_fo, foot_width, h_ankle}, {sole_x, 0, -h_ankle / 2}});
-      // Sole: centre of the bottom face of the foot box. Shoe force-torque sensors under the
+      // The contact shape is the shoe's sole: the foot plus a margin all around.
+      fo.shapes.push_back({ShapeKind::box,
+                           {l_fo + 2 * shoe_margin_m, foot_width + 2 * shoe_margin_m, h_ankle},
+                           {sole_x, 0, -h_ankle / 2}});
+      // Sole: centre of the bottom face of the shoe box. Shoe force-torque sensors under the
       // forefoot (72 % of the foot length from the heel) and the heel (18 %).
       fixed(p + "foot", p + "sole", {sole_x, 0, -h_ankle});
       fixed(p + "foot", p + "shoe_front_ft", {heel_x + 0.72 * l_fo, 0, -h_ankle});

@@ -20,7 +20,7 @@ using ergolift::test::total_mass;
 using ergolift::test::z_range;
 
 const std::string committed_human =
-    std::string(ERGOLIFT_SOURCE_DIR) + "/models/humans/human_m_180cm_75.4kg.urdf";
+    std::string(ERGOLIFT_SOURCE_DIR) + "/models/humans/human_m_180cm_75kg.urdf";
 
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -21,7 +21,7 @@ using ergolift::test::zero_pose;
 const std::string models_dir = std::string(ERGOLIFT_SOURCE_DIR) + "/models/";
 const std::string robot_file = models_dir + "robots/ergolift_humanoid.urdf";
 const std::string box_file = models_dir + "objects/box_4kg.urdf";
-const std::string human_file = models_dir + "humans/human_m_180cm_75.4kg.urdf";
+const std::string human_file = models_dir + "humans/human_m_180cm_75kg.urdf";
 
 urdf::ModelInterfaceSharedPtr load(const std::string& path) {
   auto model = urdf::parseURDFFile(path);
@@ -125,6 +125,32 @@ void expect_soles_at_bottom(const urdf::ModelInterface& m) {
   EXPECT_GT(hi - lo, 1.0);
 }
 
+// The foot's collision box contains the rectangle x_range x y_range of each sole frame, on
+// its bottom face.
+void expect_sole_contains(const urdf::ModelInterface& m, std::pair<double, double> x_range,
+                          std::pair<double, double> y_range) {
+  for (const std::string s : {"l_", "r_"}) {
+    const auto sole = m.getLink(s + "sole");
+    ASSERT_TRUE(sole) << s;
+    const auto foot = sole->getParent();
+    const Eigen::Isometry3d foot_sole =
+        to_eigen(sole->parent_joint->parent_to_joint_origin_transform);
+    ASSERT_EQ(foot->collision_array.size(), 1u);
+    const auto& c = *foot->collision_array.front();
+    ASSERT_EQ(c.geometry->type, urdf::Geometry::BOX);
+    const auto& b = static_cast<const urdf::Box&>(*c.geometry);
+    const Eigen::Vector3d half(b.dim.x / 2, b.dim.y / 2, b.dim.z / 2);
+    const Eigen::Isometry3d box_sole = to_eigen(c.origin).inverse() * foot_sole;
+    for (const double x : {x_range.first, x_range.second}) {
+      for (const double y : {y_range.first, y_range.second}) {
+        const Eigen::Vector3d p = box_sole * Eigen::Vector3d(x, y, 0);
+        EXPECT_TRUE((p.cwiseAbs() - half).maxCoeff() <= 1e-9) << s << " " << x << " " << y;
+        EXPECT_NEAR(p.z(), -half.z(), 1e-9) << s;  // on the bottom face
+      }
+    }
+  }
+}
+
 double height(const urdf::ModelInterface& m) {
   const auto [lo, hi] = z_range(m);
   return hi - lo;
@@ -201,25 +227,9 @@ TEST(RobotModel, HeightFramesAndFeet) {
   }
   EXPECT_GT(poses.at("l_hand").translation().y(), 0.0);
   EXPECT_LT(poses.at("r_hand").translation().y(), 0.0);
-  // The foot box contains the controller's centre-of-pressure rectangle of the sole frame.
-  for (const std::string s : {"l_", "r_"}) {
-    const auto sole = m->getLink(s + "sole");
-    const auto foot = sole->getParent();
-    const Eigen::Isometry3d foot_sole = to_eigen(sole->parent_joint->parent_to_joint_origin_transform);
-    ASSERT_EQ(foot->collision_array.size(), 1u);
-    const auto& c = *foot->collision_array.front();
-    ASSERT_EQ(c.geometry->type, urdf::Geometry::BOX);
-    const auto& b = static_cast<const urdf::Box&>(*c.geometry);
-    const Eigen::Vector3d half(b.dim.x / 2, b.dim.y / 2, b.dim.z / 2);
-    const Eigen::Isometry3d box_sole = to_eigen(c.origin).inverse() * foot_sole;
-    for (const double x : {-0.07, 0.12}) {
-      for (const double y : {-0.045, 0.05}) {
-        const Eigen::Vector3d p = box_sole * Eigen::Vector3d(x, y, 0);
-        EXPECT_TRUE((p.cwiseAbs() - half).maxCoeff() <= 1e-9) << s << " " << x << " " << y;
-        EXPECT_NEAR(p.z(), -half.z(), 1e-9) << s;  // on the bottom face
-      }
-    }
-  }
+  // The foot box contains the controller's centre-of-pressure rectangle of the sole frame
+  // (the authors' x in [-0.07, 0.12], y in [-0.045, 0.05], and its mirror image).
+  expect_sole_contains(*m, {-0.07, 0.12}, {-0.05, 0.05});
 }
 
 TEST(BoxModel, MassHandlesAndOrientation) {
@@ -296,6 +306,8 @@ TEST(HumanModel, CommittedSubjectModel) {
     EXPECT_GT(front.x(), sole.x());
     EXPECT_LT(rear.x(), sole.x());
   }
+  // The shoe contains the centre-of-pressure rectangle of the paper scenario's person.
+  expect_sole_contains(*m, {-0.10, 0.14}, {-0.045, 0.045});
 }
 
 }  // namespace

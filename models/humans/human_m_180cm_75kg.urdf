@@ -241,12 +241,12 @@
     </inertial>
     <visual>
       <origin xyz="0.0747306661 0 -0.0351063921" rpy="0 0 0"/>
-      <geometry><box size="0.266895236 0.10142019 0.0702127843"/></geometry>
+      <geometry><box size="0.296895236 0.13142019 0.0702127843"/></geometry>
       <material name="skin"/>
     </visual>
     <collision>
       <origin xyz="0.0747306661 0 -0.0351063921" rpy="0 0 0"/>
-      <geometry><box size="0.266895236 0.10142019 0.0702127843"/></geometry>
+      <geometry><box size="0.296895236 0.13142019 0.0702127843"/></geometry>
     </collision>
   </link>
   <link name="l_sole"/>
@@ -298,12 +298,12 @@
     </inertial>
     <visual>
       <origin xyz="0.0747306661 0 -0.0351063921" rpy="0 0 0"/>
-      <geometry><box size="0.266895236 0.10142019 0.0702127843"/></geometry>
+      <geometry><box size="0.296895236 0.13142019 0.0702127843"/></geometry>
       <material name="skin"/>
     </visual>
     <collision>
       <origin xyz="0.0747306661 0 -0.0351063921" rpy="0 0 0"/>
-      <geometry><box size="0.266895236 0.10142019 0.0702127843"/></geometry>
+      <geometry><box size="0.296895236 0.13142019 0.0702127843"/></geometry>
     </collision>
   </link>
   <link name="r_sole"/>
