@@ -67,22 +67,22 @@
   <link name="human_left_handle"/>
   <link name="human_right_handle"/>
   <joint name="robot_left_handle_fixed_joint" type="fixed">
-    <origin xyz="-0.12 0.175 0" rpy="1.57079633 0 0"/>
+    <origin xyz="-0.12 0.175 0" rpy="1.5707963267948966 0 0"/>
     <parent link="box"/>
     <child link="robot_left_handle"/>
   </joint>
   <joint name="robot_right_handle_fixed_joint" type="fixed">
-    <origin xyz="-0.12 -0.175 0" rpy="1.57079633 0 3.14159265"/>
+    <origin xyz="-0.12 -0.175 0" rpy="1.5707963267948966 0 3.1415926535897931"/>
     <parent link="box"/>
     <child link="robot_right_handle"/>
   </joint>
   <joint name="human_left_handle_fixed_joint" type="fixed">
-    <origin xyz="0.12 -0.175 0" rpy="1.57079633 0 3.14159265"/>
+    <origin xyz="0.12 -0.175 0" rpy="1.5707963267948966 0 3.1415926535897931"/>
     <parent link="box"/>
     <child link="human_left_handle"/>
   </joint>
   <joint name="human_right_handle_fixed_joint" type="fixed">
-    <origin xyz="0.12 0.175 0" rpy="1.57079633 0 0"/>
+    <origin xyz="0.12 0.175 0" rpy="1.5707963267948966 0 0"/>
     <parent link="box"/>
     <child link="human_right_handle"/>
   </joint>

@@ -37,12 +37,12 @@
       <inertia ixx="0.0006825" ixy="0" ixz="0" iyy="0.000405" iyz="0" izz="0.0006825"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.03" length="0.08"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.03" length="0.08"/></geometry>
     </collision>
   </link>
@@ -53,12 +53,12 @@
       <inertia ixx="0.00036" ixy="0" ixz="0" iyy="0.000606666667" iyz="0" izz="0.000606666667"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.03" length="0.08"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.03" length="0.08"/></geometry>
     </collision>
   </link>
@@ -85,12 +85,12 @@
       <inertia ixx="7e-05" ixy="0" ixz="0" iyy="6e-05" iyz="0" izz="7e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.02" length="0.04"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.02" length="0.04"/></geometry>
     </collision>
   </link>
@@ -133,12 +133,12 @@
       <inertia ixx="0.000215" ixy="0" ixz="0" iyy="0.00027" iyz="0" izz="0.000215"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.03" length="0.04"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.03" length="0.04"/></geometry>
     </collision>
   </link>
@@ -149,12 +149,12 @@
       <inertia ixx="0.000225" ixy="0" ixz="0" iyy="0.0002625" iyz="0" izz="0.0002625"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.03" length="0.06"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.03" length="0.06"/></geometry>
     </collision>
   </link>
@@ -181,12 +181,12 @@
       <inertia ixx="9.11458333e-05" ixy="0" ixz="0" iyy="7.8125e-05" iyz="0" izz="9.11458333e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.025" length="0.05"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.025" length="0.05"/></geometry>
     </collision>
   </link>
@@ -246,12 +246,12 @@
       <inertia ixx="0.000215" ixy="0" ixz="0" iyy="0.00027" iyz="0" izz="0.000215"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.03" length="0.04"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.03" length="0.04"/></geometry>
     </collision>
   </link>
@@ -262,12 +262,12 @@
       <inertia ixx="0.000225" ixy="0" ixz="0" iyy="0.0002625" iyz="0" izz="0.0002625"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.03" length="0.06"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 0" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.03" length="0.06"/></geometry>
     </collision>
   </link>
@@ -294,12 +294,12 @@
       <inertia ixx="9.11458333e-05" ixy="0" ixz="0" iyy="7.8125e-05" iyz="0" izz="9.11458333e-05"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.025" length="0.05"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.025" length="0.05"/></geometry>
     </collision>
   </link>
@@ -359,12 +359,12 @@
       <inertia ixx="0.0009975" ixy="0" ixz="0" iyy="0.000855" iyz="0" izz="0.0009975"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.03" length="0.06"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.03" length="0.06"/></geometry>
     </collision>
   </link>
@@ -375,12 +375,12 @@
       <inertia ixx="0.0009" ixy="0" ixz="0" iyy="0.00151666667" iyz="0" izz="0.00151666667"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.035" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 -0.035" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.03" length="0.08"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.035" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 -0.035" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.03" length="0.08"/></geometry>
     </collision>
   </link>
@@ -423,12 +423,12 @@
       <inertia ixx="0.000131733333" ixy="0" ixz="0" iyy="9.68e-05" iyz="0" izz="0.000131733333"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.022" length="0.05"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.022" length="0.05"/></geometry>
     </collision>
   </link>
@@ -456,12 +456,12 @@
       <inertia ixx="0.0009975" ixy="0" ixz="0" iyy="0.000855" iyz="0" izz="0.0009975"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.03" length="0.06"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.03" length="0.06"/></geometry>
     </collision>
   </link>
@@ -472,12 +472,12 @@
       <inertia ixx="0.0009" ixy="0" ixz="0" iyy="0.00151666667" iyz="0" izz="0.00151666667"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 -0.035" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 -0.035" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.03" length="0.08"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 -0.035" rpy="0 1.57079633 0"/>
+      <origin xyz="0 0 -0.035" rpy="0 1.5707963267948966 0"/>
       <geometry><cylinder radius="0.03" length="0.08"/></geometry>
     </collision>
   </link>
@@ -520,12 +520,12 @@
       <inertia ixx="0.000131733333" ixy="0" ixz="0" iyy="9.68e-05" iyz="0" izz="0.000131733333"/>
     </inertial>
     <visual>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.022" length="0.05"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0" rpy="1.57079633 0 0"/>
+      <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
       <geometry><cylinder radius="0.022" length="0.05"/></geometry>
     </collision>
   </link>

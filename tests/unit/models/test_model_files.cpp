@@ -251,6 +251,7 @@ TEST(BoxModel, MassHandlesAndOrientation) {
     // z points into the box, y up.
     EXPECT_GT(p.linear().col(2).dot(com - p.translation()), 0.0) << h;
     EXPECT_NEAR(p.linear().col(1).z(), 1.0, 1e-12) << h;
+    EXPECT_NEAR(std::abs(p.linear().col(2).y()), 1.0, 1e-12) << h;  // normal to the side face
     // The grasp point lies on the surface of one of the box's shapes.
     bool on_surface = false;
     for (const auto& c : box->collision_array) {
