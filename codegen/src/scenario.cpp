@@ -188,6 +188,7 @@ Contact read_contact(const Reader& r, const YAML::Node& node, const std::string&
   c.agent = r.string(agent, field + ".agent");
   if (!scenario.find_agent(c.agent))
     r.fail(agent, field + ".agent", "no agent named '" + c.agent + "'");
+  if (c.agent == "object") r.fail(agent, field + ".agent", "the robot or the human touches");
   c.frame = r.string(r.required(node, field, "frame"), field + ".frame");
   if (c.kind == ContactKind::grasp) {
     const YAML::Node object = r.required(node, field, "object");
@@ -196,8 +197,9 @@ Contact read_contact(const Reader& r, const YAML::Node& node, const std::string&
     c.other_agent = r.string(other, field + ".object.agent");
     if (!scenario.find_agent(c.other_agent))
       r.fail(other, field + ".object.agent", "no agent named '" + c.other_agent + "'");
-    if (c.other_agent == c.agent)
-      r.fail(other, field + ".object.agent", "a grasp joins two different agents");
+    if (c.other_agent != "object")
+      r.fail(other, field + ".object.agent",
+             "a grasp holds the object ('" + c.other_agent + "')");
     c.other_frame =
         r.string(r.required(object, field + ".object", "frame"), field + ".object.frame");
   } else if (node["object"]) {

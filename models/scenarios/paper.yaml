@@ -52,10 +52,10 @@ contacts:
      sole: {x: [-0.04, 0.04], y: [-0.01, 0.01]}, normal: [0, 0, 1]}
   - {name: human_left_foot, type: foot, agent: human, frame: l_sole,
      friction: 0.3333333333333333, torsional_friction: 0.013333333333333334,
-     min_normal_force: 10.0, sole: {x: [-0.10, 0.14], y: [-0.045, 0.045]}}
+     min_normal_force: 10.0, sole: {x: [-0.13, 0.13], y: [-0.055, 0.055]}}
   - {name: human_right_foot, type: foot, agent: human, frame: r_sole,
      friction: 0.3333333333333333, torsional_friction: 0.013333333333333334,
-     min_normal_force: 10.0, sole: {x: [-0.10, 0.14], y: [-0.045, 0.045]}}
+     min_normal_force: 10.0, sole: {x: [-0.13, 0.13], y: [-0.055, 0.055]}}
   - {name: human_left_hand, type: grasp, agent: human, frame: l_hand,
      object: {agent: object, frame: human_left_handle},
      friction: 0.3333333333333333, min_normal_force: 20.0,
