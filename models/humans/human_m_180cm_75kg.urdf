@@ -530,7 +530,7 @@
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <parent link="l_ankle_f1"/>
     <child link="l_foot"/>
-    <axis xyz="1 0 0"/>
+    <axis xyz="-1 0 0"/>
     <limit lower="-0.34906585" upper="0.610865238" velocity="10" effort="60"/>
   </joint>
   <joint name="l_sole_fixed_joint" type="fixed">
@@ -602,7 +602,7 @@
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <parent link="r_ankle_f1"/>
     <child link="r_foot"/>
-    <axis xyz="-1 0 0"/>
+    <axis xyz="1 0 0"/>
     <limit lower="-0.34906585" upper="0.610865238" velocity="10" effort="60"/>
   </joint>
   <joint name="r_sole_fixed_joint" type="fixed">

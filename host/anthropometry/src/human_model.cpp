@@ -304,7 +304,7 @@ class Builder {
       revolute(p + "ankle_pitch", p + "shank", p + "ankle_f1", {0, 0, -l_sh}, {0, 1, 0}, -20,
                50, 200, 10);
       massless(p + "ankle_f1");
-      revolute(p + "ankle_roll", p + "ankle_f1", p + "foot", {}, {s, 0, 0}, -20, 35, 60, 10);
+      revolute(p + "ankle_roll", p + "ankle_f1", p + "foot", {}, {-s, 0, 0}, -20, 35, 60, 10);
       Link& fo = segment(p + "foot", m_fo, {heel_x + l_fo * FO.com_fraction, 0, -h_ankle / 2},
                          inertia(FO, m_fo, l_fo, foot_axes));
       // The contact shape is the shoe's sole: the foot plus a margin all around.

@@ -13,6 +13,7 @@
 namespace {
 
 using ergolift::test::link_inertia;
+using ergolift::test::link_poses;
 using ergolift::test::to_eigen;
 using ergolift::test::total_mass;
 using ergolift::test::z_range;
@@ -309,6 +310,47 @@ TEST(HumanModel, CommittedSubjectModel) {
   }
   // The shoe contains the centre-of-pressure rectangle of the paper scenario's person.
   expect_sole_contains(*m, {-0.10, 0.14}, {-0.045, 0.045});
+}
+
+// The documented sign conventions of the human model: a small positive angle of each joint
+// moves the segment the anatomical way, on both sides.
+TEST(HumanModel, PositiveAnglesAreAnatomical) {
+  const auto m = load(human_file);
+  ASSERT_TRUE(m);
+  const auto zero = zero_pose(*m);
+  auto moved = [&](const std::string& joint, const std::string& frame) {
+    const auto p = link_poses(*m, {{joint, 0.1}});
+    return Eigen::Vector3d(p.at(frame).translation() - zero.at(frame).translation());
+  };
+  auto normal = [&](const std::string& joint, const std::string& frame) {
+    return Eigen::Vector3d(link_poses(*m, {{joint, 0.1}}).at(frame).linear().col(2));
+  };
+  EXPECT_GT(moved("lumbar_pitch", "head").x(), 0.0);  // flexion: forward
+  EXPECT_GT(moved("thorax_pitch", "head").x(), 0.0);
+  EXPECT_LT(moved("lumbar_roll", "head").y(), 0.0);   // bending right
+  EXPECT_GT(moved("neck_pitch", "head_imu").z(), -1.0);
+  EXPECT_LT(moved("neck_pitch", "head_imu").z(), 0.0);  // forehead goes down
+  EXPECT_GT(moved("lumbar_yaw", "upper_trunk_imu").y(), 0.0);  // turning left
+  for (const auto& [p, s] : {std::pair<std::string, double>{"l_", 1.0}, {"r_", -1.0}}) {
+    EXPECT_GT(moved(p + "shoulder_pitch", p + "hand").x(), 0.0) << p;  // flexion: forward
+    EXPECT_GT(s * moved(p + "shoulder_roll", p + "hand").y(), 0.0) << p;  // abduction
+    EXPECT_GT(moved(p + "elbow", p + "hand").x(), 0.0) << p;
+    EXPECT_GT(moved(p + "hip_pitch", p + "sole").x(), 0.0) << p;  // flexion: forward
+    EXPECT_GT(s * moved(p + "hip_roll", p + "sole").y(), 0.0) << p;  // abduction
+    EXPECT_LT(moved(p + "knee", p + "sole").x(), 0.0) << p;  // flexion: backward
+    EXPECT_LT(moved(p + "ankle_pitch", p + "shoe_front_ft").z(), 0.0) << p;  // toes down
+    // Inversion: the sole faces the other foot, so its z axis (up) tilts outwards.
+    EXPECT_GT(s * normal(p + "ankle_roll", p + "sole").y(), 0.0) << p;
+    // Internal rotation: the toes turn towards the other foot.
+    EXPECT_LT(s * moved(p + "hip_yaw", p + "shoe_front_ft").y(), 0.0) << p;
+    // Pronation with the arm hanging: the palm turns backwards.
+    EXPECT_LT(link_poses(*m, {{p + "forearm_prosup", 0.1}}).at(p + "hand").translation().x() -
+                  link_poses(*m, {{p + "forearm_prosup", 0.1}}).at(p + "forearm").translation().x(),
+              0.0)
+        << p;
+    // Wrist flexion: the fingers move towards the palm (towards the body).
+    EXPECT_LT(s * moved(p + "wrist_pitch", p + "hand").y(), 0.0) << p;
+  }
 }
 
 }  // namespace

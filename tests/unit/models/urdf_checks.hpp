@@ -24,8 +24,9 @@ inline Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
   return t;
 }
 
-// World poses of every link at zero joint positions, the root at the identity.
-inline std::map<std::string, Eigen::Isometry3d> zero_pose(const urdf::ModelInterface& model) {
+// World poses of every link, the root at the identity; revolute joints not in `q` are at zero.
+inline std::map<std::string, Eigen::Isometry3d> link_poses(
+    const urdf::ModelInterface& model, const std::map<std::string, double>& q) {
   std::map<std::string, Eigen::Isometry3d> poses;
   std::vector<urdf::LinkConstSharedPtr> stack{model.getRoot()};
   poses[model.getRoot()->name] = Eigen::Isometry3d::Identity();
@@ -34,12 +35,24 @@ inline std::map<std::string, Eigen::Isometry3d> zero_pose(const urdf::ModelInter
     stack.pop_back();
     for (const auto& child : link->child_links) {
       const auto joint = child->parent_joint;
+      Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+      if (const auto it = q.find(joint->name); it != q.end()) {
+        motion.linear() = Eigen::AngleAxisd(it->second, Eigen::Vector3d(joint->axis.x,
+                                                                         joint->axis.y,
+                                                                         joint->axis.z))
+                              .toRotationMatrix();
+      }
       poses[child->name] =
-          poses[link->name] * to_eigen(joint->parent_to_joint_origin_transform);
+          poses[link->name] * to_eigen(joint->parent_to_joint_origin_transform) * motion;
       stack.push_back(child);
     }
   }
   return poses;
+}
+
+// World poses of every link at zero joint positions, the root at the identity.
+inline std::map<std::string, Eigen::Isometry3d> zero_pose(const urdf::ModelInterface& model) {
+  return link_poses(model, {});
 }
 
 inline double total_mass(const urdf::ModelInterface& model) {
