@@ -233,6 +233,40 @@ TEST(RobotModel, HeightFramesAndFeet) {
   expect_sole_contains(*m, {-0.07, 0.12}, {-0.05, 0.05});
 }
 
+// The robot's sign conventions, as iCub's; and it stands balanced at zero.
+TEST(RobotModel, SignsLikeICubAndBalancedAtZero) {
+  const auto m = load(robot_file);
+  ASSERT_TRUE(m);
+  const auto zero = zero_pose(*m);
+  auto moved = [&](const std::string& joint, double q, const std::string& frame) {
+    const auto p = link_poses(*m, {{joint, q}});
+    return Eigen::Vector3d(p.at(frame).translation() - zero.at(frame).translation());
+  };
+  EXPECT_GT(moved("torso_pitch", 0.1, "head").x(), 0.0);  // leaning forward
+  for (const auto& [p, s] : {std::pair<std::string, double>{"l_", 1.0}, {"r_", -1.0}}) {
+    EXPECT_GT(moved(p + "shoulder_pitch", -0.1, p + "hand").x(), 0.0) << p;  // arm forward
+    EXPECT_GT(s * moved(p + "shoulder_roll", 0.1, p + "hand").y(), 0.0) << p;  // abduction
+    EXPECT_GT(moved(p + "elbow", 0.1, p + "hand").x(), 0.0) << p;  // flexion
+    EXPECT_GT(moved(p + "hip_pitch", 0.1, p + "sole").x(), 0.0) << p;  // flexion
+    EXPECT_GT(s * moved(p + "hip_roll", 0.1, p + "sole").y(), 0.0) << p;  // abduction
+    EXPECT_LT(moved(p + "knee", -0.1, p + "sole").x(), 0.0) << p;  // flexion is negative
+  }
+  // The centre of mass lies over the centre-of-pressure rectangles of the two soles.
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  double mass = 0;
+  for (const auto& [name, link] : m->links_) {
+    if (!link->inertial) continue;
+    const auto& o = link->inertial->origin.position;
+    c += link->inertial->mass * (zero.at(name) * Eigen::Vector3d(o.x, o.y, o.z));
+    mass += link->inertial->mass;
+  }
+  c /= mass;
+  const Eigen::Vector3d sole = zero.at("l_sole").translation();
+  EXPECT_GT(c.x() - sole.x(), -0.07);
+  EXPECT_LT(c.x() - sole.x(), 0.12);
+  EXPECT_LT(std::abs(c.y()), sole.y());
+}
+
 TEST(BoxModel, MassHandlesAndOrientation) {
   const auto m = load(box_file);
   ASSERT_TRUE(m);
