@@ -102,7 +102,7 @@ double deg(double d) { return d * std::numbers::pi / 180.0; }
 
 class Builder {
  public:
-  Builder(const HumanParameters& p) : p_(p), t_(de_leva_table(p.sex)) {
+  explicit Builder(const HumanParameters& p) : p_(p), t_(de_leva_table(p.sex)) {
     const double chain_mm = ankle_height_fraction * t_.stature_mm + t_.shank.length_mm +
                             t_.thigh.length_mm + t_.lower_trunk.length_mm +
                             t_.middle_trunk.length_mm + t_.upper_trunk.length_mm +
@@ -122,7 +122,7 @@ class Builder {
   long long mg(const SegmentRow& r) const {
     return std::llround(r.mass_fraction * static_cast<double>(total_mg_));
   }
-  double kg(long long m) const { return static_cast<double>(m) * 1e-6; }
+  static double kg(long long m) { return static_cast<double>(m) / 1e6; }
 
   // Principal moments m (r l)^2; `axes` maps the table's (sagittal, transverse,
   // longitudinal) radii to the link's x, y, z axes.
