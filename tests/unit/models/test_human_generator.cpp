@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "urdf_checks.hpp"
@@ -16,6 +17,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using ergolift::test::expect_inertias;
 using ergolift::test::total_mass;
 using ergolift::test::z_range;
 
@@ -124,6 +126,18 @@ TEST_F(HumanGenerator, MassesScaleWithBodyMassAndHeightIsKept) {
   for (const auto* m : {light.get(), heavy.get()}) {
     const auto [lo, hi] = z_range(*m);
     EXPECT_NEAR(hi - lo, 1.72, 1e-8);
+  }
+}
+
+TEST_F(HumanGenerator, CornersOfTheAcceptedRangeGiveValidModels) {
+  for (const auto& [h, m, sex] : {std::tuple{"1.2", "200", "female"}, {"1.2", "30", "male"},
+                                  {"2.2", "30", "female"}, {"2.2", "200", "male"}}) {
+    const auto model = urdf::parseURDFFile(generate("c.urdf", h, m, sex).string());
+    ASSERT_TRUE(model) << h << " " << m << " " << sex;
+    EXPECT_NEAR(total_mass(*model), std::stod(m), 1e-9);
+    const auto [lo, hi] = z_range(*model);
+    EXPECT_NEAR(hi - lo, std::stod(h), 1e-8);
+    expect_inertias(*model);
   }
 }
 

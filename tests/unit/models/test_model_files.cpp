@@ -12,7 +12,7 @@
 
 namespace {
 
-using ergolift::test::link_inertia;
+using ergolift::test::expect_inertias;
 using ergolift::test::link_poses;
 using ergolift::test::to_eigen;
 using ergolift::test::total_mass;
@@ -77,29 +77,6 @@ void expect_joints(const urdf::ModelInterface& m, const std::vector<std::string>
   }
   EXPECT_EQ(revolute, std::set<std::string>(names.begin(), names.end()));
   EXPECT_EQ(revolute.size(), names.size());
-}
-
-// Every inertia is positive definite, satisfies the triangle inequality, and every link with
-// geometry has mass; links without inertia (frames, helper links between revolute joints)
-// have no geometry.
-void expect_inertias(const urdf::ModelInterface& m) {
-  for (const auto& [name, link] : m.links_) {
-    if (!link->inertial) {
-      EXPECT_TRUE(link->collision_array.empty() && link->visual_array.empty()) << name;
-      continue;
-    }
-    EXPECT_GT(link->inertial->mass, 0.0) << name;
-    const Eigen::Matrix3d inertia = link_inertia(*link->inertial);
-    const Eigen::Vector3d d =
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
-    EXPECT_GT(d.minCoeff(), 0.0) << name;
-    const double tol = 1e-12 * d.maxCoeff();
-    EXPECT_GE(d(0) + d(1), d(2) - tol) << name;
-    EXPECT_GE(d(1) + d(2), d(0) - tol) << name;
-    EXPECT_GE(d(0) + d(2), d(1) - tol) << name;
-    EXPECT_FALSE(link->collision_array.empty()) << name;
-    EXPECT_EQ(link->collision_array.size(), link->visual_array.size()) << name;
-  }
 }
 
 // Frames that must exist: massless links at the end of a fixed joint.

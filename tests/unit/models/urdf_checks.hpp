@@ -2,6 +2,7 @@
 // Helpers for the model tests: load a URDF with urdfdom, place every link at zero joint
 // positions, and measure masses, inertias and geometry.
 
+#include <gtest/gtest.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -108,6 +109,29 @@ inline std::pair<double, double> z_range(const urdf::ModelInterface& model) {
     }
   }
   return {lo, hi};
+}
+
+// Every inertia is positive definite, satisfies the triangle inequality, and every link with
+// geometry has mass; links without inertia (frames, helper links between revolute joints)
+// have no geometry.
+inline void expect_inertias(const urdf::ModelInterface& m) {
+  for (const auto& [name, link] : m.links_) {
+    if (!link->inertial) {
+      EXPECT_TRUE(link->collision_array.empty() && link->visual_array.empty()) << name;
+      continue;
+    }
+    EXPECT_GT(link->inertial->mass, 0.0) << name;
+    const Eigen::Matrix3d inertia = link_inertia(*link->inertial);
+    const Eigen::Vector3d d =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inertia).eigenvalues();
+    EXPECT_GT(d.minCoeff(), 0.0) << name;
+    const double tol = 1e-12 * d.maxCoeff();
+    EXPECT_GE(d(0) + d(1), d(2) - tol) << name;
+    EXPECT_GE(d(1) + d(2), d(0) - tol) << name;
+    EXPECT_GE(d(0) + d(2), d(1) - tol) << name;
+    EXPECT_FALSE(link->collision_array.empty()) << name;
+    EXPECT_EQ(link->collision_array.size(), link->visual_array.size()) << name;
+  }
 }
 
 }  // namespace ergolift::test
