@@ -5,37 +5,45 @@
 //
 // Problem (problem.hpp):  minimise ½xᵀHx + gᵀx  s.t.  A_eq x = b_eq,  l ≤ Ax ≤ u,  lx ≤ x ≤ ux.
 //
-// Requirements: H symmetric positive definite (checked: a failed Cholesky factorisation or
-// an asymmetric H gives invalid_input). All data finite except bounds, which may be ±∞.
+// Requirements: H symmetric (checked) and positive definite on the null space of A_eq (in
+// particular: H positive definite). A failed Cholesky factorisation of the reduced Hessian
+// gives invalid_input. All data finite except bounds, which may be ±∞.
 //
-// Method. Write every active side as nᵀx ≥ b (a lower side has n = a, b = l; an upper side
-// n = −a, b = −u). With H = LLᵀ the solver keeps J = L⁻ᵀQ and an upper-triangular R such
-// that Jᵀ C_Wᵀ = [R; 0] for the normals C_W of the working set W, so that
-//   x(W) = J₁ R⁻ᵀ b_W − J₂ J₂ᵀ g   and   u(W) = R⁻¹ (R⁻ᵀ b_W + J₁ᵀ g)
-// are the minimiser on W (as equalities) and its multipliers (Hx + g = C_Wᵀ u).
-//  1. Factorise H, set J = L⁻ᵀ, add the equalities to the factorisation (a dependent
-//     equality is skipped and its consistency checked afterwards).
-//  2. Warm start: also add the sides of the given active set (dependent ones are skipped),
-//     compute x(W), u(W) directly and remove inequality sides with negative multipliers
-//     until u ≥ 0. This is a valid dual-feasible start, whatever H and A did since the
-//     active set was found. A cold start is the same with an empty active set.
-//  3. Goldfarb–Idnani: take the most violated side (distance scaled by ‖n‖), step along
-//     the primal direction z = J₂J₂ᵀn and the dual direction r = R⁻¹J₁ᵀn, removing sides
-//     whose multiplier reaches zero, until the side is active. Repeat until no side is
-//     violated. No primal direction and no blocking multiplier means infeasible: reported
-//     at once, not by running to the cap.
-//  4. Recompute x and the multipliers from the final factorisation, compute the KKT
-//     residuals, and report optimal only if they are within Settings::certificate_tolerance.
-// Result::iterations counts active-set changes in steps 2 and 3 (forming the initial working
-// set in step 1 is not counted), capped by Settings::max_iterations.
+// Method.
+//  1. Eliminate the equalities (equality_elimination.hpp): x = x_p + Z w with Z a basis of
+//     the null space of A_eq; dependent equalities are detected by the rank test and must be
+//     consistent (else: infeasible). The reduced problem in w has the Hessian ZᵀHZ = LLᵀ and
+//     the gradient Zᵀ(H x_p + g); every inequality side nᵀx ≥ b becomes (Zᵀn)ᵀw ≥ b − nᵀx_p
+//     (a lower side has n = a, b = l; an upper side n = −a, b = −u).
+//  2. Goldfarb–Idnani on the reduced problem. The solver keeps J = L⁻ᵀQ and an upper
+//     triangular R with Jᵀ C_Wᵀ = [R; 0] for the (reduced) normals C_W of the working set W,
+//     so that the minimiser on W (as equalities) and its multipliers (Hw + g = C_Wᵀ u) are
+//        w(W) = J₁ R⁻ᵀ b_W − J₂ J₂ᵀ g,   u(W) = R⁻¹ (R⁻ᵀ b_W + J₁ᵀ g).
+//     A side enters W by one Householder reflection of J₂; one leaves by Givens rotations
+//     that restore R to triangular form. Both cost O(m²) in the reduced dimension m.
+//  3. Warm start: the sides of the given active set enter the factorisation first
+//     (dependent ones are skipped), then w(W), u(W) are computed directly and sides with
+//     negative multipliers leave until u ≥ 0. This is a valid dual-feasible start whatever
+//     H and A did since the active set was found. A cold start is an empty active set.
+//  4. Iterations: take the most violated side (distance scaled by ‖a‖), step along the
+//     primal direction z = J₂J₂ᵀn and the dual direction r = R⁻¹J₁ᵀn, removing sides whose
+//     multiplier reaches zero, until the side is active. Repeat until no side is violated.
+//     No primal direction and no blocking multiplier means infeasible: reported at once,
+//     not by running to the cap.
+//  5. Recompute w and u from the final factorisation, recover the equality multipliers
+//     from A_eqᵀ y_eq = −(Hx + g + Aᵀy + y_x), compute the KKT residuals of the original
+//     problem and report optimal only if they are within Settings::certificate_tolerance.
+// Result::iterations counts active-set changes in steps 3 and 4 (the sides entering in the
+// warm start are not counted), capped by Settings::max_iterations.
 //
 // Why this method (measured, see host/qp/README.md): at the controller's size (48 variables,
-// 32 equalities, ~13 active inequalities) the equalities fix most of the working set; the
-// dual method needs no feasible starting point, its warm start is valid even after H and A
-// changed, and each change of the working set costs O(N²) with no refactorisation.
+// 32 equalities, ~13–16 active inequalities) the equalities leave a small reduced problem;
+// the dual method needs no feasible starting point, its warm start stays valid after H and A
+// changed, and each change of the working set costs O(m²) with no refactorisation.
 //
-// Memory: every array is a member (fixed size unless a size is Eigen::Dynamic, which is for
-// host tools; then construct with the sizes). solve() never allocates for fixed sizes.
+// Memory: every array is a member, fixed size (or fixed maximum size) unless a size is
+// Eigen::Dynamic, which is for host tools; then construct with the sizes. solve() never
+// allocates for fixed sizes (proved by tests/unit/qp with a counting allocator).
 
 #include <algorithm>
 #include <cmath>
@@ -46,6 +54,7 @@
 #include <Eigen/Core>
 
 #include "ergolift/qp/active_set.hpp"
+#include "ergolift/qp/equality_elimination.hpp"
 #include "ergolift/qp/kkt.hpp"
 #include "ergolift/qp/problem.hpp"
 #include "ergolift/qp/result.hpp"
@@ -58,6 +67,11 @@ namespace detail {
 constexpr int add_sizes(int a, int b) noexcept {
   return (a == Eigen::Dynamic || b == Eigen::Dynamic) ? Eigen::Dynamic : a + b;
 }
+// True if every entry is finite (Inf · 0 and NaN · 0 are NaN).
+template <typename Derived>
+bool all_finite(const Eigen::MatrixBase<Derived>& m) noexcept {
+  return m.size() == 0 || (m.array() * 0.0).sum() == 0.0;
+}
 }  // namespace detail
 
 template <int N, int NEq, int NIneq>
@@ -68,8 +82,6 @@ class DenseQpSolver {
   using ProblemType = Problem<N, NEq, NIneq>;
   using ResultType = Result<N, NEq, NIneq>;
   using ActiveSetType = ActiveSet<N, NIneq>;
-  using Vector = Eigen::Matrix<double, N, 1>;
-  using Matrix = Eigen::Matrix<double, N, N>;
 
   // Fixed sizes: ready to use. Dynamic sizes: use the sizing constructor.
   DenseQpSolver() noexcept { resize(N < 0 ? 0 : N, NEq < 0 ? 0 : NEq, NIneq < 0 ? 0 : NIneq); }
@@ -80,24 +92,22 @@ class DenseQpSolver {
     n_ = n;
     n_eq_ = n_eq;
     n_ineq_ = n_ineq;
-    llt_ = Eigen::LLT<Matrix>(n);
+    elimination_.resize(n, n_eq);
+    HZ_.setZero(n, n);
+    H_reduced_.setZero(n, n);
+    llt_ = Eigen::LLT<ReducedMatrix>(n);
     J_.setZero(n, n);
     R_.setZero(n, n);
-    x_.setZero(n);
-    d_.setZero(n);
-    z_.setZero(n);
-    r_.setZero(n);
-    u_.setZero(n);
-    b_active_.setZero(n);
-    work_.setZero(n);
-    work2_.setZero(n);
-    normal_.setZero(n);
+    for (Vector* v : {&x_, &w_, &g_reduced_, &d_, &z_, &r_, &u_, &b_active_, &work_, &work2_,
+                      &normal_, &row_}) {
+      v->setZero(n);
+    }
     active_code_.setZero(n);
     active_sigma_.setZero(n);
     ax_.setZero(n_ineq);
     row_norm_.setZero(n_ineq);
+    inverse_row_norm_.setZero(n_ineq);
     state_.setZero(n_ineq + n);
-    eq_skipped_.setZero(n_eq);
   }
 
   Settings& settings() noexcept { return settings_; }
@@ -114,39 +124,39 @@ class DenseQpSolver {
   }
 
  private:
+  using Vector = Eigen::Matrix<double, N, 1>;
+  using Matrix = Eigen::Matrix<double, N, N>;
+  // Reduced-space matrices: run-time size m ≤ N, storage inside the object.
+  using ReducedMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, N, N>;
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-  // ---- constraint access. Codes: equality j → j (sigma 0); row i of A → i, bound on
-  // variable k → n_ineq + k (sigma +1 lower side, −1 upper side). Side: nᵀx ≥ b.
-  void load_normal(const ProblemType& p, int code, int sigma) noexcept {
-    if (sigma == 0) {
-      normal_ = p.A_eq.row(code).transpose();
-    } else if (code < n_ineq_) {
-      normal_ = static_cast<double>(sigma) * p.A.row(code).transpose();
-    } else {
-      normal_.setZero();
-      normal_(code - n_ineq_) = static_cast<double>(sigma);
-    }
-  }
+  // ---- constraint access. Codes: row i of A → i, bound on variable k → n_ineq + k;
+  // sigma +1 lower side, −1 upper side. Side: nᵀx ≥ b.
   [[nodiscard]] double side_rhs(const ProblemType& p, int code, int sigma) const noexcept {
-    if (sigma == 0) return p.b_eq(code);
     if (code < n_ineq_) return sigma > 0 ? p.l(code) : -p.u(code);
     return sigma > 0 ? p.lx(code - n_ineq_) : -p.ux(code - n_ineq_);
   }
-  // nᵀx for the side.
-  [[nodiscard]] double side_value(const ProblemType& p, int code, int sigma) const noexcept {
-    if (sigma == 0) return p.A_eq.row(code).dot(x_);
-    if (code < n_ineq_) return static_cast<double>(sigma) * p.A.row(code).dot(x_);
-    return static_cast<double>(sigma) * x_(code - n_ineq_);
+  // nᵀv for the side, v in the original space.
+  template <typename V>
+  [[nodiscard]] double side_dot(const ProblemType& p, int code, int sigma, const V& v) const noexcept {
+    if (code < n_ineq_) return static_cast<double>(sigma) * p.A.row(code).dot(v);
+    return static_cast<double>(sigma) * v(code - n_ineq_);
   }
-  // d = Jᵀn for the side.
+  // Right-hand side of the side in the reduced space: b − nᵀx_p.
+  [[nodiscard]] double reduced_rhs(const ProblemType& p, int code, int sigma) const noexcept {
+    return side_rhs(p, code, sigma) - side_dot(p, code, sigma, elimination_.particular_solution());
+  }
+  // d = Jᵀ Zᵀ n for the side.
   void compute_d(const ProblemType& p, int code, int sigma) noexcept {
-    if (sigma != 0 && code >= n_ineq_) {
-      d_ = static_cast<double>(sigma) * J_.row(code - n_ineq_).transpose();
+    const int m = m_;
+    const auto& Z = elimination_.null_space();
+    if (code < n_ineq_) {
+      row_ = static_cast<double>(sigma) * p.A.row(code).transpose();
+      normal_.head(m).noalias() = Z.transpose() * row_;
     } else {
-      load_normal(p, code, sigma);
-      d_.noalias() = J_.transpose() * normal_;
+      normal_.head(m) = static_cast<double>(sigma) * Z.row(code - n_ineq_).transpose();
     }
+    d_.head(m).noalias() = J_.topLeftCorner(m, m).transpose() * normal_.head(m);
   }
 
   // ---- factorisation updates
@@ -154,8 +164,7 @@ class DenseQpSolver {
   void rotate_columns(int a, int b, double c, double s) noexcept {
     double* ja = J_.col(a).data();
     double* jb = J_.col(b).data();
-    const int rows = N > 0 ? N : n_;  // a compile-time trip count for fixed sizes
-    for (int i = 0; i < rows; ++i) {
+    for (int i = 0; i < m_; ++i) {
       const double va = ja[i];
       const double vb = jb[i];
       ja[i] = c * va + s * vb;
@@ -163,34 +172,39 @@ class DenseQpSolver {
     }
   }
 
-  // Adds the side whose d = Jᵀn is in d_. Returns false (and changes nothing) if it is
+  // Adds the side whose d = JᵀZᵀn is in d_. Returns false (and changes nothing) if it is
   // linearly dependent on the working set.
   bool add_to_factorization(int code, int sigma, double multiplier) noexcept {
     const int q = q_;
-    const double whole = d_.norm();
-    const double outside = d_.tail(n_ - q).norm();
-    if (!(outside > settings_.dependence_tolerance * whole) || q >= n_) return false;
-    for (int j = n_ - 1; j > q; --j) {
-      const double a = d_(j - 1);
-      const double b = d_(j);
-      if (b == 0.0) continue;
-      const double h = std::sqrt(a * a + b * b);
-      const double c = a / h;
-      const double s = b / h;
-      d_(j - 1) = h;
-      d_(j) = 0.0;
-      rotate_columns(j - 1, j, c, s);
+    const int m = m_;
+    if (q >= m) return false;
+    const double whole = d_.head(m).norm();
+    const double outside = d_.segment(q, m - q).norm();
+    if (!(outside > settings_.dependence_tolerance * whole)) return false;
+    if (m - q > 1) {
+      // Householder reflection P = I − β v vᵀ on columns q..m−1 with P d₂ = α e₁.
+      const double dq = d_(q);
+      const double alpha = dq >= 0.0 ? -outside : outside;
+      const int k = m - q;
+      work_.head(k) = d_.segment(q, k);
+      work_(0) -= alpha;
+      const double beta = 1.0 / (alpha * (alpha - dq));
+      auto J2 = J_.block(0, q, m, k);
+      work2_.head(m).noalias() = J2 * work_.head(k);
+      work2_.head(m) *= beta;
+      J2.noalias() -= work2_.head(m) * work_.head(k).transpose();
+      d_(q) = alpha;
     }
     R_.col(q).head(q + 1) = d_.head(q + 1);
     active_code_(q) = code;
     active_sigma_(q) = sigma;
     u_(q) = multiplier;
-    if (sigma != 0) state_(code) = static_cast<std::int8_t>(sigma);
+    state_(code) = static_cast<std::int8_t>(sigma);
     ++q_;
     return true;
   }
 
-  // Removes the working-set entry at position k (an inequality side).
+  // Removes the working-set entry at position k.
   void drop_from_factorization(int k) noexcept {
     const int q = q_;
     state_(active_code_(k)) = 0;
@@ -219,7 +233,7 @@ class DenseQpSolver {
         rotate_columns(j, j + 1, c, s);
       }
     }
-    R_.col(q - 1).setZero();
+    R_.col(q - 1).head(q).setZero();
     --q_;
   }
 
@@ -233,27 +247,33 @@ class DenseQpSolver {
     }
   }
 
-  // x and u from the factorisation of the working set (formulas in the header comment).
+  void update_x() noexcept {
+    x_ = elimination_.particular_solution();
+    x_.noalias() += elimination_.null_space() * w_.head(m_);
+  }
+
+  // w, x and u from the factorisation of the working set (formulas in the header comment).
   void solve_on_working_set(const ProblemType& p) noexcept {
     const int q = q_;
+    const int m = m_;
     for (int k = 0; k < q; ++k) {
-      b_active_(k) = side_rhs(p, active_code_(k), active_sigma_(k));
+      b_active_(k) = reduced_rhs(p, active_code_(k), active_sigma_(k));
     }
     // work_ = R⁻ᵀ b_W (forward substitution, Rᵀ is lower triangular)
     for (int j = 0; j < q; ++j) {
       work_(j) = (b_active_(j) - R_.col(j).head(j).dot(work_.head(j))) / R_(j, j);
     }
-    work2_.head(q).noalias() = J_.leftCols(q).transpose() * p.g;
+    work2_.head(m).noalias() = J_.topLeftCorner(m, m).transpose() * g_reduced_.head(m);
     d_.head(q) = work_.head(q) + work2_.head(q);
-    x_.noalias() = J_.leftCols(q) * work_.head(q);
-    work2_.tail(n_ - q).noalias() = J_.rightCols(n_ - q).transpose() * p.g;
-    x_.noalias() -= J_.rightCols(n_ - q) * work2_.tail(n_ - q);
+    w_.head(m).noalias() = J_.topLeftCorner(m, q) * work_.head(q);
+    w_.head(m).noalias() -= J_.block(0, q, m, m - q) * work2_.segment(q, m - q);
     solve_r(q);
     u_.head(q) = r_.head(q);
+    update_x();
   }
 
   // ---- validation
-  [[nodiscard]] bool valid_bounds(double lo, double hi) const noexcept {
+  [[nodiscard]] static bool valid_bounds(double lo, double hi) noexcept {
     return !std::isnan(lo) && !std::isnan(hi) && lo <= hi && lo != kInfinity && hi != -kInfinity;
   }
   [[nodiscard]] bool valid(const ProblemType& p) const noexcept {
@@ -263,8 +283,9 @@ class DenseQpSolver {
         p.lx.size() != n_ || p.ux.size() != n_) {
       return false;
     }
-    if (!p.H.allFinite() || !p.g.allFinite() || !p.A_eq.allFinite() || !p.b_eq.allFinite() ||
-        !p.A.allFinite()) {
+    using detail::all_finite;
+    if (!all_finite(p.H) || !all_finite(p.g) || !all_finite(p.A_eq) || !all_finite(p.b_eq) ||
+        !all_finite(p.A)) {
       return false;
     }
     for (int i = 0; i < n_ineq_; ++i) {
@@ -273,10 +294,10 @@ class DenseQpSolver {
     for (int i = 0; i < n_; ++i) {
       if (!valid_bounds(p.lx(i), p.ux(i))) return false;
     }
-    const double scale = std::max(1.0, p.H.cwiseAbs().maxCoeff());
+    const double tolerance = 1e-12 * std::max(1.0, p.H.cwiseAbs().maxCoeff());
     for (int j = 0; j < n_; ++j) {
       for (int i = j + 1; i < n_; ++i) {
-        if (std::abs(p.H(i, j) - p.H(j, i)) > 1e-12 * scale) return false;
+        if (std::abs(p.H(i, j) - p.H(j, i)) > tolerance) return false;
       }
     }
     return true;
@@ -291,25 +312,30 @@ class DenseQpSolver {
       return status;
     }
     result.x = x_;
-    result.y_eq.setZero();
     result.y.setZero();
     result.y_x.setZero();
     result.active_set.clear();
+    // Stationarity residual without the equalities: Hx + g + Aᵀy + y_x.
+    row_.noalias() = p.H * x_;
+    row_ += p.g;
     for (int k = 0; k < q_; ++k) {
       const int code = active_code_(k);
       const int sigma = active_sigma_(k);
-      // GI: Hx + g = Σ u n with n = σa, so y = −σ u in the convention of kkt.hpp.
-      if (sigma == 0) {
-        result.y_eq(code) = -u_(k);
-      } else if (code < n_ineq_) {
-        result.y(code) = -sigma * u_(k);
+      // GI: ∇ = Σ u n with n = σa, so y = −σ u in the convention of kkt.hpp.
+      const double y = -sigma * u_(k);
+      if (code < n_ineq_) {
+        result.y(code) = y;
         result.active_set.rows(code) = sigma > 0 ? active_side::lower : active_side::upper;
+        row_.noalias() += y * p.A.row(code).transpose();
       } else {
-        result.y_x(code - n_ineq_) = -sigma * u_(k);
+        result.y_x(code - n_ineq_) = y;
         result.active_set.bounds(code - n_ineq_) =
             sigma > 0 ? active_side::lower : active_side::upper;
+        row_(code - n_ineq_) += y;
       }
     }
+    row_ = -row_;
+    elimination_.solve_transposed(row_, result.y_eq);
     result.objective = p.objective(x_);
     result.kkt = compute_kkt_residuals(p, result.x, result.y_eq, result.y, result.y_x);
     if (status == QpStatus::optimal && !(result.kkt.max() <= settings_.certificate_tolerance)) {
@@ -329,7 +355,7 @@ class DenseQpSolver {
     code = -1;
     for (int i = 0; i < n_ineq_; ++i) {
       if (state_(i) != 0) continue;
-      const double scale = 1.0 / std::max(row_norm_(i), 1e-300);
+      const double scale = inverse_row_norm_(i);
       if (violated(p.l(i), ax_(i)) && (p.l(i) - ax_(i)) * scale > worst) {
         worst = (p.l(i) - ax_(i)) * scale;
         code = i;
@@ -357,56 +383,66 @@ class DenseQpSolver {
     return code >= 0;
   }
 
-  [[nodiscard]] bool side_exists(const ProblemType& p, int code, int sigma) const noexcept {
-    const double b = side_rhs(p, code, sigma);
-    return !std::isinf(b);
+  // Steps 1 and 2 up to the start: reduced Hessian, its factor, J = L⁻ᵀ.
+  bool reduce(const ProblemType& p) noexcept {
+    const int m = m_;
+    const auto& Z = elimination_.null_space();
+    HZ_.leftCols(m).noalias() = p.H * Z;
+    H_reduced_.resize(m, m);
+    H_reduced_.noalias() = Z.transpose() * HZ_.leftCols(m);
+    row_.noalias() = p.H * elimination_.particular_solution();
+    row_ += p.g;
+    g_reduced_.head(m).noalias() = Z.transpose() * row_;
+    llt_.compute(H_reduced_);
+    if (llt_.info() != Eigen::Success) return false;
+    // J = L⁻ᵀ (upper triangular): solve Lᵀ J = I column by column.
+    const auto& L = llt_.matrixLLT();  // lower triangle holds L
+    J_.topLeftCorner(m, m).setZero();
+    for (int c = 0; c < m; ++c) {
+      for (int i = c; i >= 0; --i) {
+        // (LᵀJ)(i, c) = Σ_{k ≥ i} L(k, i) J(k, c) = δ(i, c)
+        double sum = i == c ? 1.0 : 0.0;
+        sum -= L.col(i).segment(i + 1, c - i).dot(J_.col(c).segment(i + 1, c - i));
+        J_(i, c) = sum / L(i, i);
+      }
+    }
+    return true;
   }
 
   QpStatus run(const ProblemType& p, const ActiveSetType* initial, ResultType& result) noexcept {
     result.iterations = 0;
     q_ = 0;
+    m_ = 0;
     state_.setZero();
     if (!valid(p)) return finish(p, result, QpStatus::invalid_input);
-    llt_.compute(p.H);
-    if (llt_.info() != Eigen::Success) return finish(p, result, QpStatus::invalid_input);
-
-    // J = L⁻ᵀ (upper triangular).
-    J_.setIdentity();
-    llt_.matrixL().transpose().solveInPlace(J_);  // Lᵀ J = I
     row_norm_ = p.A.rowwise().norm();
+    inverse_row_norm_ = row_norm_.cwiseMax(1e-300).cwiseInverse();
 
     // Step 1: equalities.
-    for (int j = 0; j < n_eq_; ++j) {
-      compute_d(p, j, 0);
-      eq_skipped_(j) = add_to_factorization(j, 0, 0.0) ? 0 : 1;
+    if (!elimination_.compute(p.A_eq, p.b_eq, settings_.dependence_tolerance)) {
+      x_ = elimination_.particular_solution();
+      return finish(p, result, QpStatus::infeasible);
     }
-    q_eq_ = q_;
+    m_ = elimination_.free_dimension();
+    if (!reduce(p)) return finish(p, result, QpStatus::invalid_input);
 
-    // Step 2: warm start.
+    // Step 3: warm start.
     if (initial != nullptr && initial->rows.size() == n_ineq_ && initial->bounds.size() == n_) {
-      for (int code = 0; code < n_ineq_ + n_; ++code) {
+      for (int code = 0; code < n_ineq_ + n_ && q_ < m_; ++code) {
         const std::int8_t side =
             code < n_ineq_ ? initial->rows(code) : initial->bounds(code - n_ineq_);
-        if (side == active_side::inactive || q_ >= n_) continue;
+        if (side == active_side::inactive) continue;
         const int sigma = side == active_side::lower ? 1 : -1;
-        if (!side_exists(p, code, sigma)) continue;
+        if (std::isinf(side_rhs(p, code, sigma))) continue;
         compute_d(p, code, sigma);
         add_to_factorization(code, sigma, 0.0);
       }
     }
     solve_on_working_set(p);
-    for (int j = 0; j < n_eq_; ++j) {
-      if (eq_skipped_(j) == 0) continue;
-      const double residual = std::abs(p.A_eq.row(j).dot(x_) - p.b_eq(j));
-      const double scale = std::max({1.0, std::abs(p.b_eq(j)), row_norm_eq(p, j) * x_.norm()});
-      if (residual > 1e3 * settings_.primal_tolerance * scale) {
-        return finish(p, result, QpStatus::infeasible);
-      }
-    }
     while (true) {
       int worst = -1;
       double most_negative = 0.0;
-      for (int k = q_eq_; k < q_; ++k) {
+      for (int k = 0; k < q_; ++k) {
         if (u_(k) < most_negative) {
           most_negative = u_(k);
           worst = k;
@@ -420,9 +456,9 @@ class DenseQpSolver {
       ++result.iterations;
       solve_on_working_set(p);
     }
-    if (!x_.allFinite()) return finish(p, result, QpStatus::numerical_failure);
+    if (!detail::all_finite(x_)) return finish(p, result, QpStatus::numerical_failure);
 
-    // Step 3: Goldfarb–Idnani iterations.
+    // Step 4: Goldfarb–Idnani iterations.
     int code = -1;
     int sigma = 0;
     while (most_violated(p, code, sigma)) {
@@ -433,16 +469,19 @@ class DenseQpSolver {
         }
         compute_d(p, code, sigma);
         const int q = q_;
-        const double whole = d_.norm();
-        const double outside2 = q < n_ ? d_.tail(n_ - q).squaredNorm() : 0.0;
+        const int m = m_;
+        const double whole = d_.head(m).norm();
+        const double outside2 = q < m ? d_.segment(q, m - q).squaredNorm() : 0.0;
         const double tol = settings_.dependence_tolerance * whole;
         const bool primal_step = outside2 > tol * tol && whole > 0.0;
-        if (primal_step) z_.noalias() = J_.rightCols(n_ - q) * d_.tail(n_ - q);
+        if (primal_step) {
+          z_.head(m).noalias() = J_.block(0, q, m, m - q) * d_.segment(q, m - q);
+        }
         solve_r(q);
-        // Dual step length: the first inequality multiplier to reach zero.
+        // Dual step length: the first multiplier to reach zero.
         double t1 = kInfinity;
         int blocking = -1;
-        for (int k = q_eq_; k < q; ++k) {
+        for (int k = 0; k < q; ++k) {
           if (r_(k) > 0.0) {
             const double ratio = u_(k) / r_(k);
             if (ratio < t1) {
@@ -451,17 +490,20 @@ class DenseQpSolver {
             }
           }
         }
-        const double slack = side_value(p, code, sigma) - side_rhs(p, code, sigma);
+        const double slack = side_dot(p, code, sigma, x_) - side_rhs(p, code, sigma);
         const double t2 = primal_step ? std::max(0.0, -slack / outside2) : kInfinity;
         if (!primal_step && blocking < 0) return finish(p, result, QpStatus::infeasible);
         const double t = std::min(t1, t2);
         if (!std::isfinite(t)) return finish(p, result, QpStatus::numerical_failure);
-        if (primal_step) x_ += t * z_;
+        if (primal_step) {
+          w_.head(m) += t * z_.head(m);
+          update_x();
+        }
         u_.head(q) -= t * r_.head(q);
         multiplier += t;
         ++result.iterations;
         if (primal_step && t2 <= t1) {
-          // d_ still holds Jᵀn: J has not changed since compute_d.
+          // d_ still holds JᵀZᵀn: J has not changed since compute_d.
           if (!add_to_factorization(code, sigma, multiplier)) {
             return finish(p, result, QpStatus::numerical_failure);
           }
@@ -472,42 +514,44 @@ class DenseQpSolver {
       }
     }
 
-    // Step 4: polish from the factorisation and certify.
+    // Step 5: polish from the factorisation and certify.
     solve_on_working_set(p);
-    for (int k = q_eq_; k < q_; ++k) u_(k) = std::max(u_(k), 0.0);
-    if (!x_.allFinite()) return finish(p, result, QpStatus::numerical_failure);
+    for (int k = 0; k < q_; ++k) u_(k) = std::max(u_(k), 0.0);
+    if (!detail::all_finite(x_)) return finish(p, result, QpStatus::numerical_failure);
     return finish(p, result, QpStatus::optimal);
-  }
-
-  [[nodiscard]] double row_norm_eq(const ProblemType& p, int j) const noexcept {
-    return p.A_eq.row(j).norm();
   }
 
   Settings settings_{};
   int n_ = 0;
   int n_eq_ = 0;
   int n_ineq_ = 0;
-  int q_ = 0;     // size of the working set
-  int q_eq_ = 0;  // equalities in it (they come first)
+  int m_ = 0;  // reduced dimension: N − rank(A_eq)
+  int q_ = 0;  // size of the working set
 
-  Eigen::LLT<Matrix> llt_;
-  Matrix J_;
+  EqualityElimination<N, NEq> elimination_;
+  Matrix HZ_;
+  ReducedMatrix H_reduced_;
+  Eigen::LLT<ReducedMatrix> llt_;
+  Matrix J_;  // top-left m × m used
   Matrix R_;
   Vector x_;
+  Vector w_;
+  Vector g_reduced_;
   Vector d_;
   Vector z_;
   Vector r_;
-  Vector u_;  // multipliers of the working set (GI sign: Hx + g = Σ u n)
+  Vector u_;  // multipliers of the working set (GI sign: ∇ = Σ u n)
   Vector b_active_;
   Vector work_;
   Vector work2_;
   Vector normal_;
+  Vector row_;
   Eigen::Matrix<int, N, 1> active_code_;
   Eigen::Matrix<int, N, 1> active_sigma_;
   Eigen::Matrix<double, NIneq, 1> ax_;
   Eigen::Matrix<double, NIneq, 1> row_norm_;
+  Eigen::Matrix<double, NIneq, 1> inverse_row_norm_;
   Eigen::Matrix<std::int8_t, detail::add_sizes(NIneq, N), 1> state_;  // side active per code
-  Eigen::Matrix<std::int8_t, NEq, 1> eq_skipped_;
 };
 
 }  // namespace ergolift::qp
