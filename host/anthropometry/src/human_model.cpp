@@ -5,7 +5,11 @@
 //   + (suprasternale to 7th cervical vertebra) + head (VERT-CERV),
 // with de Leva's segment lengths, an ankle (lateral malleolus) height of 0.039 of stature
 // (Drillis and Contini's segment proportions) and 0.024 of stature from the suprasternale up
-// to the 7th cervical vertebra. All lengths, including those of the arms and feet, are the
+// to the 7th cervical vertebra (the value that closes de Leva's male chain at his reference
+// stature; the female chain then needs 3 % more). Where the tables give no width, the model
+// assumes: hip joint centres 0.10 of stature apart, shoulder joint centres 0.03 of stature
+// below the suprasternale and just outside the chest box. All lengths, including those of
+// the arms and feet, are the
 // table's lengths times H / (that chain for the table's reference subject), so that the
 // model's sole-to-vertex height is H exactly.
 // Masses, centres of mass along the segment axis and radii of gyration are de Leva's for the
