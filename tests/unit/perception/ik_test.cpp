@@ -1,0 +1,126 @@
+// Dynamical IK on synthetic recordings of the project's 29-DoF human (paper scenario) and of
+// the reference humanSubject03 model (31 driven joints): accuracy without and with noise,
+// joint limits, recovery after a 100 ms drop-out of every sensor, allocation-free update.
+#include <cstdio>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "ergolift/gen/paper/human/model.hpp"
+#include "ergolift/gen/perception_reference/human/model.hpp"
+#include "ergolift/test/heap_counter.hpp"
+#include "ik_support.hpp"
+
+namespace {
+
+using namespace ergolift::perception;
+using ergolift::perception::test::run_synthetic;
+using Project = ergolift::gen::paper::human::Model;
+using Reference = ergolift::gen::perception_reference::human::Model;
+constexpr double kDeg = M_PI / 180.0;
+
+template <class Model>
+class IkTest : public ::testing::Test {};
+using Models = ::testing::Types<Project, Reference>;
+TYPED_TEST_SUITE(IkTest, Models);
+
+template <class Model>
+std::string label() {
+  return Model::n_joints == 29 ? "29-DoF project human" : "humanSubject03 (31 joints)";
+}
+
+void print(const std::string& what, const ergolift::perception::test::RunErrors& e) {
+  std::printf("[ figures ] %s: joint RMS %.4f deg, max %.4f deg, base position %.2f mm, "
+              "base orientation %.4f deg, residual max %.3g, %d frames\n",
+              what.c_str(), e.joint_rms / kDeg, e.joint_max / kDeg, 1e3 * e.base_position_max,
+              e.base_orientation_max / kDeg, e.residual_max, e.frames);
+}
+
+TYPED_TEST(IkTest, TracksNoiselessMotionWithinOneDegree) {
+  SyntheticSettings s;
+  s.rate = 100.0;
+  s.duration = 6.0;
+  const auto e = run_synthetic<TypeParam>(SyntheticHuman<TypeParam>::default_motion(7), s, 0.5);
+  print(label<TypeParam>(), e);
+  EXPECT_LE(e.joint_rms, 1.0 * kDeg);
+  EXPECT_LE(e.joint_max, 2.0 * kDeg);
+  EXPECT_LE(e.base_position_max, 0.01);  // the pelvis follows the stance foot
+  EXPECT_LE(e.base_orientation_max, 1.0 * kDeg);
+  EXPECT_TRUE(e.limits_respected);
+}
+
+TYPED_TEST(IkTest, ErrorStaysBoundedWithNoiseAndBias) {
+  SyntheticSettings s;
+  s.rate = 100.0;
+  s.duration = 6.0;
+  s.noise.orientation_sigma = 0.5 * kDeg;
+  s.noise.gyro_sigma = 0.02;
+  s.noise.gyro_bias_sigma = 0.01;
+  s.noise.acc_sigma = 0.05;
+  s.noise.wrench_sigma = 2.0;
+  s.noise.seed = 3;
+  const auto e = run_synthetic<TypeParam>(SyntheticHuman<TypeParam>::default_motion(11), s, 0.5);
+  print(label<TypeParam>() + " with noise", e);
+  EXPECT_LE(e.joint_rms, 3.0 * kDeg);
+  EXPECT_LE(e.base_position_max, 0.03);
+  EXPECT_TRUE(e.limits_respected);
+}
+
+TYPED_TEST(IkTest, RespectsJointLimitsWhenTheMotionExceedsThem) {
+  SyntheticSettings s;
+  s.rate = 100.0;
+  s.duration = 4.0;
+  // Three times the default amplitude drives most joints well past their limits.
+  const auto e = run_synthetic<TypeParam>(SyntheticHuman<TypeParam>::default_motion(5, 3.0), s, 0.5);
+  EXPECT_TRUE(e.limits_respected);
+}
+
+TYPED_TEST(IkTest, RecoversAfterA100msDropOutOfEverySensor) {
+  SyntheticSettings s;
+  s.rate = 100.0;
+  s.duration = 6.0;
+  s.dropouts.push_back({3.0, 0.1, -1});
+  const auto motion = SyntheticHuman<TypeParam>::default_motion(13);
+  const auto during = run_synthetic<TypeParam>(motion, s, 3.0, 3.1);
+  const auto after = run_synthetic<TypeParam>(motion, s, 3.6);
+  print(label<TypeParam>() + " during the drop-out", during);
+  print(label<TypeParam>() + " from 0.5 s after the drop-out", after);
+  EXPECT_LE(after.joint_rms, 1.0 * kDeg);
+  EXPECT_LE(after.joint_max, 2.0 * kDeg);
+  EXPECT_TRUE(after.limits_respected);
+}
+
+TYPED_TEST(IkTest, UpdateDoesNotAllocate) {
+  using Model = TypeParam;
+  SyntheticSettings s;
+  s.duration = 0.5;
+  ergolift::rbd::Configuration<Model> q0;
+  SyntheticHuman<Model> human(SyntheticHuman<Model>::default_motion(1), q0, frame_index<Model>("l_sole"));
+  const auto sensors = ergolift::perception::test::imu_frames<Model>();
+  Recording rec = human.record(sensors, {}, s);
+  auto ik = std::make_unique<DynamicalIk<Model>>();
+  for (const auto& name : sensors) ASSERT_TRUE(ik->add_sensor(frame_index<Model>(name)));
+  ASSERT_TRUE(ik->add_contact(frame_index<Model>("l_sole")));
+  ik->reset(human.configuration(0.0));
+  ergolift::test::HeapCounter counter;
+  for (const auto& f : rec.frames) {
+    const IkResult r = ik->update(0.01, f.imus, 1u);
+    ASSERT_NE(r.status, IkStatus::bad_time_step);
+  }
+  EXPECT_EQ(counter.allocations(), 0u);
+}
+
+TYPED_TEST(IkTest, KeepsTheStateWithoutValidSensorsAndRejectsBadTimeSteps) {
+  using Model = TypeParam;
+  auto ik = std::make_unique<DynamicalIk<Model>>();
+  ASSERT_TRUE(ik->add_sensor(frame_index<Model>(ergolift::perception::test::imu_frames<Model>()[0])));
+  std::vector<ImuSample> none(1);
+  EXPECT_EQ(ik->update(0.01, none, 0u).status, IkStatus::no_valid_sensor);
+  none[0].valid = true;
+  EXPECT_EQ(ik->update(0.0, none, 0u).status, IkStatus::bad_time_step);
+  EXPECT_EQ(ik->update(std::nan(""), none, 0u).status, IkStatus::bad_time_step);
+  EXPECT_FALSE(ik->add_sensor(-1));
+  EXPECT_FALSE(ik->add_sensor(Model::n_frames));
+}
+
+}  // namespace
