@@ -62,6 +62,13 @@ class Reader {
   }
   long long integer(const YAML::Node& node, const std::string& field, long long lo,
                     long long hi) const {
+    long long exact = 0;
+    if (node.IsScalar() && YAML::convert<long long>::decode(node, exact)) {  // also 0x hex
+      if (exact < lo || exact > hi)
+        fail(node, field, "expected an integer in " + std::to_string(lo) + ".." +
+                              std::to_string(hi) + ", got '" + node.Scalar() + "'");
+      return exact;
+    }
     const double v = number(node, field);
     if (v != std::floor(v) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
       fail(node, field, "expected an integer in " + std::to_string(lo) + ".." +

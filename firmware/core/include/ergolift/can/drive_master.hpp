@@ -324,7 +324,7 @@ class DriveMaster {
       out.conditions = c;
       if ((c & condition::faults) != 0)
         out.status = JointStatus::fault;
-      else if ((c & (condition::not_enabled | condition::not_operational)) == 0 && out.fresh)
+      else if ((c & (condition::not_enabled | condition::not_operational)) == 0)
         out.status = JointStatus::ok;
       else
         out.status = enable_ ? JointStatus::enabling : JointStatus::disabled;

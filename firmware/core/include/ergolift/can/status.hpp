@@ -54,7 +54,7 @@ inline constexpr std::uint16_t faults =
 
 // One summary per joint for the controller.
 enum class JointStatus : std::uint8_t {
-  ok = 0,        // operation enabled, fresh feedback, no fault condition
+  ok = 0,        // operation enabled, no fault condition (see JointFeedback::fresh)
   enabling = 1,  // on its way to operation enabled, nothing wrong
   disabled = 2,  // not enabled and not asked to be
   fault = 3,     // a condition::faults bit holds
