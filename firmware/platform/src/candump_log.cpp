@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -327,6 +328,43 @@ can::TransportStatus ReplayTransport::receive(can::Frame& frame) noexcept {
   frame = f;
   ++next_;
   return can::TransportStatus::ok;
+}
+
+RecordingTransport::RecordingTransport(Transport& inner, std::vector<std::string> interfaces,
+                                       std::size_t capacity)
+    : inner_(inner), capacity_(capacity) {
+  log_.interfaces = std::move(interfaces);
+  log_.frames.reserve(capacity_);
+  log_.fdf_marker.reserve(capacity_);
+}
+
+void RecordingTransport::record(const can::Frame& frame) noexcept {
+  if (log_.frames.size() >= capacity_) {
+    ++dropped_;
+    return;
+  }
+  log_.frames.push_back(frame);  // within the reserved capacity: no allocation
+  log_.fdf_marker.push_back(0);
+}
+
+can::TransportStatus RecordingTransport::send(const can::Frame& frame) noexcept {
+  const can::TransportStatus s = inner_.send(frame);
+  if (s == can::TransportStatus::ok) {
+    can::Frame stamped = frame;
+    if (stamped.timestamp_ns == 0) {
+      timespec ts{};
+      clock_gettime(CLOCK_REALTIME, &ts);
+      stamped.timestamp_ns = static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+    }
+    record(stamped);
+  }
+  return s;
+}
+
+can::TransportStatus RecordingTransport::receive(can::Frame& frame) noexcept {
+  const can::TransportStatus s = inner_.receive(frame);
+  if (s == can::TransportStatus::ok) record(frame);
+  return s;
 }
 
 }  // namespace ergolift::platform

@@ -11,6 +11,7 @@
 
 #include "drive_harness.hpp"
 #include "ergolift/platform/candump_log.hpp"
+#include "ergolift/platform/memory_bus.hpp"
 
 namespace {
 
@@ -273,6 +274,38 @@ TEST(ReplayTransport, ServesTheTraceInTimeAndKeepsWhatWasSent) {
   EXPECT_TRUE(replay.finished());
   ASSERT_EQ(replay.sent().frames.size(), 1u);
   EXPECT_EQ(platform::format_candump(replay.sent()), "(0000000010.001500) can0 201#0000000000\n");
+}
+
+TEST(RecordingTransport, RecordsBothDirectionsWithoutAllocatingAndWritesALog) {
+  platform::MemoryBus bus({can::pdo::BusKind::can, can::pdo::BusKind::canfd});
+  auto& master_side = bus.attach(64);
+  auto& drive_side = bus.attach(64);
+  platform::RecordingTransport recorder(master_side, {"can0", "can1"}, 8);
+  can::Frame sync = can::canopen::sync_frame();
+  sync.bus = 0;
+  sync.timestamp_ns = 5'000'001'000;
+  can::Frame reply;
+  reply.id = 0x181;
+  reply.length = 16;
+  reply.flags = can::frame_flag::fd | can::frame_flag::bit_rate_switch;
+  reply.bus = 1;
+  reply.timestamp_ns = 5'000'002'000;
+  {
+    test::HeapCounter counter;
+    ASSERT_EQ(recorder.send(sync), can::TransportStatus::ok);
+    ASSERT_EQ(drive_side.send(reply), can::TransportStatus::ok);
+    can::Frame f;
+    ASSERT_EQ(recorder.receive(f), can::TransportStatus::ok);
+    EXPECT_EQ(recorder.receive(f), can::TransportStatus::empty);
+    for (int i = 0; i < 10; ++i) recorder.send(sync);  // beyond the room of 8: counted
+    EXPECT_EQ(counter.allocations(), 0u);
+  }
+  EXPECT_EQ(recorder.log().frames.size(), 8u);
+  EXPECT_EQ(recorder.dropped(), 4u);
+  const std::string text = platform::format_candump(recorder.log());
+  EXPECT_EQ(text.substr(0, text.find('\n', text.find('\n') + 1) + 1),
+            "(0000000005.000001) can0 080#\n"
+            "(0000000005.000002) can1 181##100000000000000000000000000000000\n");
 }
 
 }  // namespace

@@ -10,9 +10,12 @@
 #include <chrono>
 #include <thread>
 
+#include "ergolift/can/drive_master.hpp"
+#include "ergolift/platform/drives_config.hpp"
 #include "ergolift/platform/memory_bus.hpp"
 #include "ergolift/platform/socketcan.hpp"
 #include "ergolift/platform/udp_tunnel.hpp"
+#include "ergolift/sim/simulated_drive.hpp"
 #include "ergolift/test/heap_counter.hpp"
 
 namespace {
@@ -159,6 +162,91 @@ TEST(UdpTunnel, OpenReportsBadSettingsInOneLine) {
   s.channels.clear();
   EXPECT_FALSE(platform::UdpTunnel::open(s, error));
   EXPECT_NE(error.find("channels"), std::string::npos);
+}
+
+// The way ergolift-rt and ergolift sim will meet across processes: a master on one tunnel
+// end, simulated drives on the other, the enable sequence and torque through UDP.
+TEST(UdpTunnel, MasterEnablesSimulatedDrivesThroughTheTunnel) {
+  const auto r = platform::parse_drives_config(R"(
+drives:
+  buses:
+    - {name: arm, interface: can0, kind: can}
+    - {name: leg, interface: can1, kind: canfd, data_bitrate: 5000000}
+  joints:
+    elbow: {bus: arm, node: 3, counts_per_revolution: 4096, gear_ratio: 50, rated_torque: 0.2}
+    knee: {bus: leg, node: 4, counts_per_revolution: 4096, gear_ratio: 50, rated_torque: 0.2}
+    hip: {bus: leg, node: 5, counts_per_revolution: 4096, gear_ratio: 50, rated_torque: 0.2}
+)", "udp.yaml");
+  ASSERT_TRUE(r.ok) << r.error;
+  std::string error;
+  platform::UdpTunnelSettings s;
+  s.channels = {BusKind::can, BusKind::canfd};
+  auto rt = platform::UdpTunnel::open(s, error);
+  ASSERT_TRUE(rt) << error;
+  auto sim_end = platform::UdpTunnel::open(s, error);
+  ASSERT_TRUE(sim_end) << error;
+  rt->set_peer_port(sim_end->local_port());
+  sim_end->set_peer_port(rt->local_port());
+
+  can::DriveMaster<8, 2> master;
+  can::MasterConfig<8, 2> mc;
+  ASSERT_TRUE(platform::make_master_config(r.config, mc, error)) << error;
+  ASSERT_EQ(master.configure(mc), can::ConfigStatus::ok);
+  sim::SimulatedDriveGroup drives;
+  std::uint8_t slot[2] = {0, 0};
+  for (const auto& j : r.config.joints) {
+    sim::SimulatedDriveSettings d;
+    d.node = j.node;
+    d.bus = static_cast<std::uint8_t>(j.bus);
+    d.kind = r.config.buses[j.bus].kind;
+    d.packed_commands = r.config.buses[j.bus].pack_commands;
+    d.packed_slot = slot[j.bus]++;
+    d.scaling = j.scaling;
+    drives.add(d);
+  }
+  std::vector<can::Frame> out;
+  std::int64_t now = 1'000'000'000;
+  drives.power_on(now, out);
+  master.request_enable();
+  can::DriveMaster<8, 2>::BusFrames frames;
+  int cycle = 0;
+  for (; cycle < 500 && !master.all_enabled(); ++cycle) {
+    now += 1'000'000;
+    for (const auto& f : out) sim_end->send(f);
+    out.clear();
+    std::this_thread::sleep_for(std::chrono::microseconds(300));
+    can::Frame f;
+    while (rt->receive(f) == can::TransportStatus::ok) master.receive(f);
+    master.update(now);
+    master.set_torque(1, 2.0);
+    for (std::uint8_t b = 0; b < 2; ++b) {
+      master.emit(b, frames);
+      for (can::Frame g : frames) {
+        g.bus = b;
+        EXPECT_EQ(rt->send(g), can::TransportStatus::ok);
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(300));
+    while (sim_end->receive(f) == can::TransportStatus::ok) drives.on_frame(f, now, out);
+  }
+  ASSERT_TRUE(master.all_enabled()) << "after " << cycle << " cycles";
+  for (int i = 0; i < 3; ++i) {  // the torque reaches the drive on the following SYNCs
+    for (const auto& f : out) sim_end->send(f);
+    out.clear();
+    for (std::uint8_t b = 0; b < 2; ++b) {
+      master.emit(b, frames);
+      for (can::Frame g : frames) {
+        g.bus = b;
+        rt->send(g);
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    can::Frame f;
+    while (sim_end->receive(f) == can::TransportStatus::ok) drives.on_frame(f, now, out);
+  }
+  EXPECT_NEAR(drives.drives()[1].commanded_torque(), 2.0,
+              r.config.joints[1].scaling.joint_newton_metres_per_permille());
+  EXPECT_EQ(rt->malformed() + sim_end->malformed(), 0u);
 }
 
 // A real SocketCAN socket: runs where socket(PF_CAN) works and a CAN interface exists.

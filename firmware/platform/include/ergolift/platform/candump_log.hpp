@@ -84,4 +84,28 @@ class ReplayTransport final : public Transport {
   std::uint64_t sent_dropped_ = 0;
 };
 
+// Records every frame sent and received through another transport, for write_candump()
+// afterwards. The log's room is reserved up front (`capacity` frames): recording never
+// allocates; frames beyond it are counted, not kept. Sent frames without a timestamp are
+// stamped with CLOCK_REALTIME, as candump would see them on the bus.
+class RecordingTransport final : public Transport {
+ public:
+  RecordingTransport(Transport& inner, std::vector<std::string> interfaces,
+                     std::size_t capacity = 1 << 20);
+  [[nodiscard]] std::size_t channel_count() const noexcept override {
+    return inner_.channel_count();
+  }
+  can::TransportStatus send(const can::Frame& frame) noexcept override;
+  can::TransportStatus receive(can::Frame& frame) noexcept override;
+  [[nodiscard]] const CandumpLog& log() const noexcept { return log_; }
+  [[nodiscard]] std::uint64_t dropped() const noexcept { return dropped_; }
+
+ private:
+  void record(const can::Frame& frame) noexcept;
+  Transport& inner_;
+  CandumpLog log_;
+  std::size_t capacity_;
+  std::uint64_t dropped_ = 0;
+};
+
 }  // namespace ergolift::platform
