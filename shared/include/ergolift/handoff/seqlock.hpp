@@ -29,7 +29,7 @@ class SeqLock {
   // Publishes a new value. Only one thread may call store().
   void store(const T& value) noexcept {
     std::array<std::uint64_t, kWords> words{};
-    std::memcpy(words.data(), &value, sizeof(T));
+    std::memcpy(words.data(), static_cast<const void*>(&value), sizeof(T));
     const std::uint64_t seq = sequence_.load(std::memory_order_relaxed);
     sequence_.store(seq + 1, std::memory_order_relaxed);  // odd: write in progress
     std::atomic_thread_fence(std::memory_order_release);
@@ -48,7 +48,7 @@ class SeqLock {
       for (std::size_t i = 0; i < kWords; ++i) words[i] = data_[i].load(std::memory_order_relaxed);
       std::atomic_thread_fence(std::memory_order_acquire);
       if (sequence_.load(std::memory_order_relaxed) == before) {
-        std::memcpy(&out, words.data(), sizeof(T));
+        std::memcpy(static_cast<void*>(&out), words.data(), sizeof(T));
         return true;
       }
     }

@@ -6,7 +6,9 @@
 // QoS of every human-state topic (writer and reader):
 //   reliability  best effort: a late sample is worth less than the next one; the loop
 //                keeps the newest and sees gaps in sequence_number.
-//   history      keep last 1 (the fixed-size loop topic), keep last 8 (ROS 2 topics).
+//   history      keep last: writer 1 on the loop topic, reader 16 (the robot's reader thread
+//                drains a burst in order if it was descheduled; the tick still sees only the
+//                newest); 8 on the ROS 2 topics.
 //   deadline     4 publishing periods (writer offers, reader requests): a missed
 //                deadline is counted on both sides and shows a stalled stream.
 //   durability   volatile; liveliness automatic.

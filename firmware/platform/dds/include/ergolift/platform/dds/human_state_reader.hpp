@@ -36,6 +36,9 @@ struct ReaderStatistics {
 
 struct ReaderOptions {
   double expected_period_s = 0.01;  // for the deadline QoS (4 periods)
+  // Reader history (keep last N): a reader thread that was descheduled drains the burst
+  // in order; the tick still sees only the newest sample.
+  int history_depth = 16;
   msg::HumanStateBounds bounds;
   // Called on the reader thread for every accepted sample (tests, logging); may allocate.
   std::function<void(const HumanStateSample&)> on_sample;

@@ -1,0 +1,16 @@
+# Human-state stream tests: the lock-free hand-off and the tick-side monitor; DDS between
+# processes on loopback (ergolift-stream publishing, the robot-side reader here); rejection
+# of out-of-range samples; the command line's errors.
+add_executable(test_stream_handoff handoff_test.cpp)
+target_link_libraries(test_stream_handoff PRIVATE ergolift_platform_dds ergolift_test_heap_counter
+  GTest::gtest_main)
+gtest_discover_tests(test_stream_handoff)
+
+add_executable(test_stream_dds dds_test.cpp)
+target_link_libraries(test_stream_dds PRIVATE ergolift_platform_dds ergolift_perception
+  ergolift_gen_paper GTest::gtest_main)
+target_compile_definitions(test_stream_dds PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
+  ERGOLIFT_STREAM_EXE="$<TARGET_FILE:ergolift-stream>")
+add_dependencies(test_stream_dds ergolift-stream)
+# DDS tests share the loopback domain: run them one at a time.
+gtest_discover_tests(test_stream_dds PROPERTIES RUN_SERIAL TRUE)

@@ -1,0 +1,219 @@
+// The human-state stream between processes on loopback: ergolift-stream publishes a synthetic
+// motion, the robot-side reader here receives every sample in order and the ROS 2 topics
+// decode; out-of-range samples are rejected and counted; the command line reports bad
+// input in one line and exits non-zero.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <dds/dds.h>
+#include <gtest/gtest.h>
+
+#include "ergolift/msg/dds_config.hpp"
+#include "ergolift/msg/human_state_dds.hpp"
+#include "ergolift/platform/dds/human_state_reader.hpp"
+#include "ros2_types.h"
+
+namespace {
+
+using namespace ergolift;
+using namespace std::chrono_literals;
+using platform::dds::HumanStateBox;
+using platform::dds::HumanStateMonitor;
+using platform::dds::HumanStateReader;
+using platform::dds::HumanStateSample;
+using platform::dds::HumanStateStatus;
+
+std::int64_t now_ns() {
+  timespec ts;
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+
+struct ProcessRun {
+  int status = -1;
+  std::string output;
+};
+
+ProcessRun run_stream(const std::string& args) {
+  ProcessRun r;
+  const std::string cmd = std::string(ERGOLIFT_STREAM_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[512];
+  while (p && fgets(buf, sizeof buf, p)) r.output += buf;
+  const int st = p ? pclose(p) : -1;
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+TEST(StreamDds, DeliversEverySampleInOrderBetweenProcesses) {
+  HumanStateBox box;
+  std::mutex mutex;
+  std::vector<std::uint64_t> sequence;
+  platform::dds::ReaderOptions options;
+  options.expected_period_s = 1.0 / 200.0;
+  options.on_sample = [&](const HumanStateSample& s) {
+    std::lock_guard<std::mutex> lock(mutex);
+    sequence.push_back(s.state.sequence_number);
+  };
+  HumanStateReader reader(box, options);
+
+  // A ROS 2-style subscriber of the joint states, as `ros2 topic echo` would be.
+  const dds_entity_t pp = dds_create_participant(DDS_DOMAIN_DEFAULT, nullptr, nullptr);
+  ASSERT_GT(pp, 0);
+  dds_qos_t* qos = msg::make_stream_qos(0.0, 8);
+  const dds_entity_t topic =
+      dds_create_topic(pp, &sensor_msgs_msg_dds__JointState__desc, msg::kJointStatesTopic, qos, nullptr);
+  const dds_entity_t js_reader = dds_create_reader(pp, topic, qos, nullptr);
+  dds_delete_qos(qos);
+  ASSERT_GT(js_reader, 0);
+
+  constexpr int kCount = 400;
+  const ProcessRun r = run_stream("--input synthetic --rate 200 --count " + std::to_string(kCount) +
+                           " --wait-readers 1 --wait-timeout 20 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::this_thread::sleep_for(200ms);
+
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::string got;
+    for (std::size_t i = 0; i < sequence.size() && i < 5; ++i) got += std::to_string(sequence[i]) + " ";
+    ASSERT_EQ(sequence.size(), static_cast<std::size_t>(kCount)) << "first: " << got << " last: " << sequence.back();
+    for (int i = 0; i < kCount; ++i) ASSERT_EQ(sequence[i], static_cast<std::uint64_t>(i + 1));
+  }
+  const auto stats = reader.statistics();
+  EXPECT_EQ(stats.received, static_cast<std::uint64_t>(kCount));
+  EXPECT_EQ(stats.accepted, static_cast<std::uint64_t>(kCount));
+
+  // The tick sees the last sample, no gaps, and that it is stale by now (200 ms > 50 ms).
+  HumanStateMonitor monitor(box, 50'000'000);
+  const auto& v = monitor.poll(now_ns());
+  EXPECT_EQ(v.status, HumanStateStatus::stale);
+  EXPECT_EQ(v.state.sequence_number, static_cast<std::uint64_t>(kCount));
+  EXPECT_EQ(v.state.n_joints, 29u);
+  EXPECT_GT(v.age_ns, 150'000'000);
+  EXPECT_GE(v.transport_ns, 0);
+  EXPECT_EQ(msg::check(v.state), msg::HumanStateCheck::ok);
+
+  // The ROS 2 joint states arrived with the model's joint names.
+  sensor_msgs_msg_dds__JointState_* js = nullptr;
+  void* samples[1] = {nullptr};
+  dds_sample_info_t info[1];
+  const dds_return_t n = dds_take(js_reader, samples, info, 1, 1);
+  ASSERT_GE(n, 1);
+  js = static_cast<sensor_msgs_msg_dds__JointState_*>(samples[0]);
+  EXPECT_EQ(js->name._length, 29u);
+  EXPECT_STREQ(js->name._buffer[0], "lumbar_roll");
+  EXPECT_EQ(js->position._length, 29u);
+  EXPECT_STREQ(js->header.frame_id, "world");
+  dds_return_loan(js_reader, samples, n);
+  dds_delete(pp);
+}
+
+TEST(StreamDds, RejectsAndCountsOutOfRangeSamples) {
+  HumanStateBox box;
+  HumanStateReader reader(box, {});
+  const dds_entity_t pp = dds_create_participant(DDS_DOMAIN_DEFAULT, nullptr, nullptr);
+  ASSERT_GT(pp, 0);
+  dds_qos_t* qos = msg::make_stream_qos(0.01, 1);
+  const dds_entity_t topic =
+      dds_create_topic(pp, &ergolift_msgs_msg_dds__HumanState__desc, msg::kHumanStateTopic, qos, nullptr);
+  const dds_entity_t writer = dds_create_writer(pp, topic, qos, nullptr);
+  dds_delete_qos(qos);
+  ASSERT_GT(writer, 0);
+  for (int i = 0; i < 200 && reader.matched_writers() < 1; ++i) std::this_thread::sleep_for(10ms);
+  ASSERT_EQ(reader.matched_writers(), 1);
+
+  auto write = [&](const msg::HumanState& x) {
+    ergolift_msgs_msg_dds__HumanState_ m;
+    msg::to_dds(x, m);
+    ASSERT_EQ(dds_write(writer, &m), DDS_RETCODE_OK);
+    std::this_thread::sleep_for(20ms);  // one at a time through the keep-last-1 reader
+  };
+  msg::HumanState good;
+  good.n_joints = 29;
+  good.publish_stamp_ns = now_ns();
+  good.sequence_number = 1;
+  write(good);
+  msg::HumanState bad = good;
+  bad.sequence_number = 2;
+  bad.s[3] = std::nan("");
+  write(bad);
+  bad = good;
+  bad.sequence_number = 3;
+  bad.quat_IB = {0.9, 0.0, 0.0, 0.0};
+  write(bad);
+  bad = good;
+  bad.sequence_number = 4;
+  bad.n_joints = 60;
+  write(bad);
+  bad = good;
+  bad.sequence_number = 5;
+  bad.s_dot[0] = 500.0;
+  write(bad);
+  good.sequence_number = 6;
+  write(good);
+  std::this_thread::sleep_for(100ms);
+
+  const auto s = reader.statistics();
+  EXPECT_EQ(s.received, 6u);
+  EXPECT_EQ(s.accepted, 2u);
+  EXPECT_EQ(s.rejected[static_cast<int>(msg::HumanStateCheck::not_finite)], 1u);
+  EXPECT_EQ(s.rejected[static_cast<int>(msg::HumanStateCheck::quaternion_not_unit)], 1u);
+  EXPECT_EQ(s.rejected[static_cast<int>(msg::HumanStateCheck::too_many_joints)], 1u);
+  EXPECT_EQ(s.rejected[static_cast<int>(msg::HumanStateCheck::out_of_range)], 1u);
+  // The tick only ever sees valid samples: the newest is the last good one.
+  HumanStateMonitor monitor(box, 1'000'000'000);
+  const auto& v = monitor.poll(now_ns());
+  EXPECT_EQ(v.state.sequence_number, 6u);
+  dds_delete(pp);
+}
+
+TEST(StreamCommandLine, ReportsBadInputInOneLine) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ergolift_stream_test";
+  std::filesystem::create_directories(dir);
+  const std::string missing = (dir / "missing.rec").string();
+  ProcessRun r = run_stream("--input " + missing);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, missing + ": cannot open the recording\n");
+
+  const std::string truncated = (dir / "truncated.rec").string();
+  std::ofstream(truncated) << "ergolift-recording 1\nsensor pelvis_imu\ndata\n0 1 1 0 0 0 0 0 0 0 0 0 nan\n";
+  r = run_stream("--input " + truncated);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, truncated + ":4: expected 15 fields (time, 1 sensors x 14, 0 shoes x 13), got 13\n");
+
+  const std::string bad_mvnx = (dir / "bad.mvnx").string();
+  std::ofstream(bad_mvnx) << "<mvnx><subject frameRate=\"60\"><segments><segment label=\"Pelvis\"/></segments>\n"
+                             "<frames><frame time=\"0\" type=\"normal\"><orientation>1 0 0</orientation>"
+                             "<position>0 0 1</position></frame></frames></subject></mvnx>\n";
+  r = run_stream("--input mvnx:" + bad_mvnx);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, bad_mvnx + ":2: <orientation> has 3 values, expected 4 (4 per segment)\n");
+
+  const std::string unknown = (dir / "unknown.rec").string();
+  std::ofstream(unknown) << "ergolift-recording 1\nsensor tail_imu\ndata\nend\n";
+  r = run_stream("--input " + unknown);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("sensor frame 'tail_imu' is not a frame of the model"), std::string::npos) << r.output;
+
+  r = run_stream("--input synthetic --rate fast");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "ergolift stream: --rate: 'fast' is not a positive number\n");
+  r = run_stream("--rate 10");
+  EXPECT_EQ(r.status, 2);
+  r = run_stream("--input synthetic --bogus");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "ergolift stream: unknown option '--bogus'\n");
+}
+
+}  // namespace
