@@ -136,9 +136,9 @@ TEST(DrivesConfig, BadInputGivesOneLineWithFileLineAndKey) {
     text.replace(at, std::string(b.from).size(), b.to);
     const auto r = platform::parse_drives_config(text, "small.yaml");
     EXPECT_FALSE(r.ok) << b.to;
-    if (b.line > 0) EXPECT_EQ(r.error.rfind("small.yaml:" + std::to_string(b.line) + ": ", 0), 0u)
-        << r.error;
-    else EXPECT_EQ(r.error.rfind("small.yaml:", 0), 0u) << r.error;
+    const std::string prefix =
+        b.line > 0 ? "small.yaml:" + std::to_string(b.line) + ": " : std::string("small.yaml:");
+    EXPECT_EQ(r.error.rfind(prefix, 0), 0u) << r.error;
     EXPECT_NE(r.error.find(b.expected), std::string::npos) << r.error;
     EXPECT_EQ(r.error.find('\n'), std::string::npos) << r.error;
   }

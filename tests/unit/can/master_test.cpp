@@ -179,8 +179,11 @@ TEST(DriveMaster, HeartbeatLoss) {
   EXPECT_EQ(h.master().joint(elbow).status, can::JointStatus::fault);
   const auto events = h.drain_events();
   EXPECT_TRUE(has_event(events, can::EventKind::heartbeat_lost, elbow, config.joints[elbow].bus));
-  for (std::size_t j = 0; j < config.joints.size(); ++j)
-    if (j != elbow) EXPECT_EQ(h.master().joint(j).status, can::JointStatus::ok) << j;
+  for (std::size_t j = 0; j < config.joints.size(); ++j) {
+    if (j != elbow) {
+      EXPECT_EQ(h.master().joint(j).status, can::JointStatus::ok) << j;
+    }
+  }
 }
 
 TEST(DriveMaster, EmergencyFaultAndResetThroughTheStateMachine) {

@@ -249,6 +249,8 @@ class DriveMaster {
       if (s != r.nmt) {
         r.nmt = s;
         r.syncs_while_operational = 0;
+        r.nmt_retry = 0;  // a rebooted drive is started again at once
+        if (s == canopen::NmtState::boot_up) r.feedback_seen = false;
         emit_event(EventKind::nmt_state, f.bus, joint, node, f.data[0]);
       }
       return;
