@@ -269,6 +269,29 @@ TEST(DriveMaster, FramesOutOfOrderAreReportedAndDropped) {
   EXPECT_TRUE(has_event(events, can::EventKind::out_of_order, 1, 0));
 }
 
+TEST(DriveMaster, ARebootedDriveIsStartedAndEnabledAgain) {
+  const auto config = test::paper_drives();
+  DriveHarness h(config);
+  h.master().request_enable();
+  h.steps(10);
+  ASSERT_TRUE(h.master().all_enabled());
+  h.drain_events();
+  const std::size_t ankle = joint_index(config, "l_ankle_roll");
+  std::vector<can::Frame> out;
+  h.drive(ankle).power_on(h.now_ns(), out);  // power cycle: boot-up message, pre-operational
+  for (const auto& f : out) h.inject(f);
+  h.step();
+  EXPECT_NE(h.master().joint(ankle).status, can::JointStatus::ok);
+  const auto events = h.drain_events();
+  EXPECT_TRUE(std::any_of(events.begin(), events.end(), [&](const can::Event& e) {
+    return e.kind == can::EventKind::nmt_state && e.joint == ankle && e.value == 0x00;
+  }));
+  h.steps(8);
+  EXPECT_EQ(h.drive(ankle).nmt(), can::canopen::NmtState::operational);
+  EXPECT_EQ(h.drive(ankle).state(), can::cia402::State::operation_enabled);
+  EXPECT_TRUE(h.master().all_enabled());
+}
+
 TEST(DriveMaster, ConfigureRejectsBadPlans) {
   test::Master m;
   test::Master::Config c;
