@@ -6,3 +6,14 @@ add_executable(ergolift_rbd_tests
 target_link_libraries(ergolift_rbd_tests PRIVATE ergolift_rbd_checks ergolift_core ergolift_shared
   GTest::gtest_main)
 gtest_discover_tests(ergolift_rbd_tests)
+
+# Separate executable: it replaces the global operator new to count allocations.
+add_executable(ergolift_rbd_allocation_tests allocation_test.cpp)
+target_link_libraries(ergolift_rbd_allocation_tests PRIVATE ergolift_rbd_checks ergolift_core
+  ergolift_test_heap_counter GTest::gtest_main)
+gtest_discover_tests(ergolift_rbd_allocation_tests)
+
+# Timings (not a test): build target ergolift_rbd_benchmark and run it by hand.
+add_executable(ergolift_rbd_benchmark rbd_benchmark.cpp)
+target_link_libraries(ergolift_rbd_benchmark PRIVATE ergolift_rbd_checks ergolift_core
+  benchmark::benchmark)

@@ -6,6 +6,7 @@
 
 #include "ergolift/rbd/algorithms.hpp"
 #include "ergolift/testing/rbd_checks.hpp"
+#include "humanoid_model.hpp"
 #include "test_models.hpp"
 
 namespace rbd = ergolift::rbd;
@@ -18,7 +19,7 @@ template <class Model>
 class GenericChecks : public ::testing::Test {};
 
 using Models = ::testing::Types<models::FreeBox, models::DoublePendulum, models::BranchedTree,
-                                models::FixedBranchedTree>;
+                                models::FixedBranchedTree, models::Humanoid32>;
 TYPED_TEST_SUITE(GenericChecks, Models);
 
 constexpr int n_samples = 12;

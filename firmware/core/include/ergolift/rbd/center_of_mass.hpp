@@ -19,7 +19,7 @@ constexpr double model_mass() noexcept {
 }  // namespace detail
 
 template <class Model>
-inline Eigen::Vector3d center_of_mass(const Workspace<Model>& ws) noexcept {
+[[gnu::flatten]] inline Eigen::Vector3d center_of_mass(const Workspace<Model>& ws) noexcept {
   constexpr double total_mass = detail::model_mass<Model>();
   static_assert(total_mass > 0.0, "the centre of mass needs a positive total mass");
   Eigen::Vector3d h = Eigen::Vector3d::Zero();  // first moment about the base origin

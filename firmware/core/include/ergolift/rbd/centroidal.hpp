@@ -17,7 +17,7 @@
 namespace ergolift::rbd {
 
 template <class Model>
-inline void centroidal_momentum_matrix(Workspace<Model>& ws, CentroidalMatrix<Model>& A_G) noexcept {
+[[gnu::flatten]] inline void centroidal_momentum_matrix(Workspace<Model>& ws, CentroidalMatrix<Model>& A_G) noexcept {
   detail::update_subtree_inertias(ws);
   const double m = ws.m_subtree[0];
   const Eigen::Vector3d& h = ws.h_B_subtree[0];
@@ -46,7 +46,7 @@ inline void centroidal_momentum_matrix(Workspace<Model>& ws, CentroidalMatrix<Mo
 }
 
 template <class Model>
-inline Vector6 centroidal_momentum(Workspace<Model>& ws, const Velocity<Model>& nu) noexcept {
+[[gnu::flatten]] inline Vector6 centroidal_momentum(Workspace<Model>& ws, const Velocity<Model>& nu) noexcept {
   detail::update_body_inertias(ws);
   detail::body_velocities(ws, nu);
   Eigen::Vector3d linear = Eigen::Vector3d::Zero(), angular = Eigen::Vector3d::Zero();

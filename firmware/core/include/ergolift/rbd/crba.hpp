@@ -49,7 +49,7 @@ inline double project_on_joint(const Workspace<Model>& ws, const Eigen::Vector3d
 // Fills the full symmetric mass matrix M (nv x nv) for the configuration of the last
 // forward_kinematics() on ws.
 template <class Model>
-inline void mass_matrix(Workspace<Model>& ws, MassMatrix<Model>& M) noexcept {
+[[gnu::flatten]] inline void mass_matrix(Workspace<Model>& ws, MassMatrix<Model>& M) noexcept {
   constexpr int o = detail::base_dofs<Model>;
   detail::update_subtree_inertias(ws);
   M.setZero();

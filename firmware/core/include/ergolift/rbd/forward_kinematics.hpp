@@ -54,7 +54,7 @@ inline Eigen::Vector3d rotate_joint_axis(const Eigen::Matrix3d& R) noexcept {
 }  // namespace detail
 
 template <class Model>
-inline void forward_kinematics(const Configuration<Model>& q, Workspace<Model>& ws) noexcept {
+[[gnu::flatten]] inline void forward_kinematics(const Configuration<Model>& q, Workspace<Model>& ws) noexcept {
   ws.R_IB[0] = q.R_IB;
   ws.p_IB[0] = q.p_IB;
   ws.p_BBb[0].setZero();
@@ -98,7 +98,7 @@ inline void forward_kinematics(const Configuration<Model>& q, Workspace<Model>& 
 
 // Pose of frame `frame` in the inertial frame: [R_IF, p_IF].
 template <class Model>
-inline Eigen::Isometry3d frame_pose(const Workspace<Model>& ws, int frame) noexcept {
+[[gnu::flatten]] inline Eigen::Isometry3d frame_pose(const Workspace<Model>& ws, int frame) noexcept {
   const int b = Model::frame_body[frame];
   Eigen::Isometry3d T_IF = Eigen::Isometry3d::Identity();
   T_IF.linear() = ws.R_IB[b] * detail::to_eigen(Model::R_BF[frame]);
@@ -108,7 +108,7 @@ inline Eigen::Isometry3d frame_pose(const Workspace<Model>& ws, int frame) noexc
 
 // Position of frame `frame`'s origin in the inertial frame (cheaper than frame_pose()).
 template <class Model>
-inline Eigen::Vector3d frame_position(const Workspace<Model>& ws, int frame) noexcept {
+[[gnu::flatten]] inline Eigen::Vector3d frame_position(const Workspace<Model>& ws, int frame) noexcept {
   const int b = Model::frame_body[frame];
   return ws.p_IB[b] + ws.R_IB[b] * detail::to_eigen(Model::p_BF[frame]);
 }

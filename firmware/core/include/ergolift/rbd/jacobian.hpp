@@ -13,7 +13,7 @@ namespace ergolift::rbd {
 // Jacobian of the body-fixed point p_IP (inertial coordinates) of body `body`: J * nu =
 // [velocity of that point; angular velocity of the body].
 template <class Model>
-inline void point_jacobian(const Workspace<Model>& ws, int body, const Eigen::Vector3d& p_IP,
+[[gnu::flatten]] inline void point_jacobian(const Workspace<Model>& ws, int body, const Eigen::Vector3d& p_IP,
                            FrameJacobian<Model>& J_IP) noexcept {
   constexpr int o = detail::base_dofs<Model>;
   J_IP.setZero();
@@ -37,7 +37,7 @@ inline void point_jacobian(const Workspace<Model>& ws, int body, const Eigen::Ve
 }
 
 template <class Model>
-inline void frame_jacobian(const Workspace<Model>& ws, int frame, FrameJacobian<Model>& J_IF) noexcept {
+[[gnu::flatten]] inline void frame_jacobian(const Workspace<Model>& ws, int frame, FrameJacobian<Model>& J_IF) noexcept {
   const int b = Model::frame_body[frame];
   const Eigen::Vector3d p_IF = ws.p_IB[b] + ws.R_IB[b] * detail::to_eigen(Model::p_BF[frame]);
   point_jacobian(ws, b, p_IF, J_IF);

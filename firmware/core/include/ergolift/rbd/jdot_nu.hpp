@@ -15,7 +15,7 @@ namespace ergolift::rbd {
 
 // Same for the body-fixed point p_IP (inertial coordinates) of body `body`.
 template <class Model>
-inline Vector6 point_jdot_nu(const Workspace<Model>& ws, const Velocity<Model>& nu, int body,
+[[gnu::flatten]] inline Vector6 point_jdot_nu(const Workspace<Model>& ws, const Velocity<Model>& nu, int body,
                              const Eigen::Vector3d& p_IP) noexcept {
   // Twist and velocity-product acceleration at the base origin (see rnea.hpp), no gravity.
   Eigen::Vector3d omega, v_B;
@@ -50,7 +50,7 @@ inline Vector6 point_jdot_nu(const Workspace<Model>& ws, const Velocity<Model>& 
 }
 
 template <class Model>
-inline Vector6 frame_jdot_nu(Workspace<Model>& ws, const Velocity<Model>& nu, int frame) noexcept {
+[[gnu::flatten]] inline Vector6 frame_jdot_nu(Workspace<Model>& ws, const Velocity<Model>& nu, int frame) noexcept {
   const int b = Model::frame_body[frame];
   const Eigen::Vector3d p_IF = ws.p_IB[b] + ws.R_IB[b] * detail::to_eigen(Model::p_BF[frame]);
   return point_jdot_nu(ws, nu, b, p_IF);

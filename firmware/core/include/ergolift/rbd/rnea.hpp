@@ -24,7 +24,7 @@ inline constexpr bool is_massless = Model::mass[b] == 0.0 && Model::I_C[b] == Sy
 }  // namespace detail
 
 template <class Model>
-inline void bias_forces(Workspace<Model>& ws, const Velocity<Model>& nu, Velocity<Model>& h) noexcept {
+[[gnu::flatten]] inline void bias_forces(Workspace<Model>& ws, const Velocity<Model>& nu, Velocity<Model>& h) noexcept {
   detail::update_body_inertias(ws);
   const Eigen::Vector3d g = detail::to_eigen(Model::gravity);
 
@@ -89,7 +89,7 @@ inline void bias_forces(Workspace<Model>& ws, const Velocity<Model>& nu, Velocit
 
 // Generalized gravity forces g(q) = h(q, 0), from subtree masses and centres of mass only.
 template <class Model>
-inline void gravity_torques(Workspace<Model>& ws, Velocity<Model>& g_q) noexcept {
+[[gnu::flatten]] inline void gravity_torques(Workspace<Model>& ws, Velocity<Model>& g_q) noexcept {
   detail::update_subtree_mass(ws);
   const Eigen::Vector3d g = detail::to_eigen(Model::gravity);
   detail::static_for<1, Model::n_bodies>([&](auto body) {
