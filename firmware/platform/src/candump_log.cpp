@@ -99,6 +99,11 @@ bool parse_candump_line(std::string_view line, can::Frame& f, std::string& inter
     error = "timestamp must be (seconds.microseconds) with 6 digits of microseconds";
     return false;
   }
+  // Nanoseconds since the epoch must fit an int64 (up to the year 2262).
+  if (sec.size() > 10 || std::stoll(std::string(sec)) > 9'223'372'035LL) {
+    error = "timestamp seconds above 9223372035";
+    return false;
+  }
   const long long s = std::stoll(std::string(sec));
   const long long u = std::stoll(std::string(usec));
   f.timestamp_ns = (s * 1'000'000 + u) * 1000;

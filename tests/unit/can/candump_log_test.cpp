@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -186,6 +187,7 @@ TEST(CandumpLog, MalformedLinesNameTheFileAndLine) {
       {"(1700000000.000100) can0 181##9", "flags digit 0..7"},
       {"(1700000000.000100) can0 181#R9", "length digit 0..8"},
       {"(1700000000.000100) can0 881#00", "above 7FF"},
+      {"(17000000000.000100) can0 181#00", "timestamp seconds above"},
   };
   for (const Case& c : cases) {
     const std::string text = std::string("(1700000000.000000) can0 080#\n\n") + c.line + "\n";
@@ -245,6 +247,74 @@ TEST(CandumpLog, CanUtilsLog2ascAcceptsOurLogs) {
     ++rx_lines;
   EXPECT_EQ(rx_lines, session.frames.size());
   fs::remove_all(dir);
+}
+
+TEST(CandumpLog, RandomLinesNeverCrashTheParser) {
+  std::mt19937 random(8);
+  const std::string alphabet = "()0123456789.ABCDEFabcdef#R_ can\t-xyz";
+  const std::string seed = "(1700000000.000100) can0 181##13700E8030000F401";
+  std::size_t accepted = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::string line = seed;
+    const int edits = 1 + static_cast<int>(random() % 6);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = random() % (line.size() + 1);
+      switch (random() % 3) {
+        case 0: line.insert(at, 1, alphabet[random() % alphabet.size()]); break;
+        case 1: if (at < line.size()) line.erase(at, 1); break;
+        default: if (at < line.size()) line[at] = alphabet[random() % alphabet.size()]; break;
+      }
+    }
+    can::Frame f;
+    std::string interface, error;
+    bool fdf = false;
+    if (platform::parse_candump_line(line, f, interface, fdf, error)) {
+      ++accepted;
+      // What is accepted is a frame that can be written back and read again identically.
+      can::Frame again;
+      std::string interface2;
+      bool fdf2 = false;
+      ASSERT_TRUE(platform::parse_candump_line(platform::format_candump_line(f, interface, 0, fdf),
+                                               again, interface2, fdf2, error))
+          << line;
+      ASSERT_TRUE(can::same_content(f, again)) << line;
+      ASSERT_LE(f.length, f.is_fd() ? 64 : 8);
+    } else {
+      ASSERT_FALSE(error.empty());
+    }
+  }
+  EXPECT_GT(accepted, 0u);
+}
+
+TEST(ReplayTransport, FramesOutOfOrderInATraceAreReportedByTheMaster) {
+  platform::CandumpLog log;
+  std::string error;
+  ASSERT_TRUE(platform::parse_candump("(0000000010.000000) can0 703#05\n"
+                                      "(0000000010.000900) can0 183#2700000000000000\n"
+                                      "(0000000010.000500) can0 283#0000000000\n"  // older
+                                      "(0000000010.001000) can0 7A0#05\n",         // unknown
+                                      "ooo.log", log, error)) << error;
+  platform::ReplayTransport replay(log);
+  can::DriveMaster<4, 1> master;
+  can::MasterConfig<4, 1> config;
+  config.bus_count = 1;
+  config.joint_count = 1;
+  config.joints[0].node = 3;
+  ASSERT_EQ(master.configure(config), can::ConfigStatus::ok);
+  replay.advance_to(2'000'000);
+  can::Frame f;
+  while (replay.receive(f) == can::TransportStatus::ok) master.receive(f);
+  master.update(10'002'000'000);
+  EXPECT_EQ(master.bus(0).out_of_order, 1u);
+  EXPECT_EQ(master.bus(0).unknown_ids, 1u);
+  EXPECT_NE(master.joint(0).conditions & can::condition::out_of_order, 0);
+  can::Event e;
+  ASSERT_TRUE(master.events().pop(e));
+  while (e.kind != can::EventKind::out_of_order && master.events().pop(e)) {
+  }
+  EXPECT_EQ(e.kind, can::EventKind::out_of_order);
+  EXPECT_EQ(e.joint, 0);
+  EXPECT_EQ(e.value, 0x283u);
 }
 
 TEST(ReplayTransport, ServesTheTraceInTimeAndKeepsWhatWasSent) {
