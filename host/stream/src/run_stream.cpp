@@ -34,6 +34,7 @@ struct Arguments {
   int wait_readers = 0;
   double wait_timeout = 10.0;
   bool quiet = false;
+  bool ros_topics = true;
 };
 
 double positive(const std::string& option, const std::string& value) {
@@ -59,9 +60,10 @@ Arguments parse(int argc, char** argv) {
     else if (o == "--wait-readers") a.wait_readers = static_cast<int>(positive(o, value()));
     else if (o == "--wait-timeout") a.wait_timeout = positive(o, value());
     else if (o == "--quiet") a.quiet = true;
+    else if (o == "--loop-only") a.ros_topics = false;
     else if (o == "-h" || o == "--help") throw InputError(
         "usage: ergolift stream --input FILE|mvnx:FILE|synthetic [--rate HZ] [--count N] "
-        "[--duration S] [--wait-readers N] [--wait-timeout S] [--quiet]");
+        "[--duration S] [--wait-readers N] [--wait-timeout S] [--loop-only] [--quiet]");
     else throw InputError("ergolift stream: unknown option '" + o + "'");
   }
   if (a.input.empty()) throw InputError("ergolift stream: --input FILE|mvnx:FILE|synthetic is required");
@@ -116,6 +118,7 @@ int run(const Arguments& a) {
   options.period_s = a.rate > 0.0 ? 1.0 / a.rate
                      : rec.frames.size() > 1 ? (rec.frames.back().t - rec.frames.front().t) / (rec.frames.size() - 1)
                                              : 0.01;
+  options.ros_topics = a.ros_topics;
   for (const auto& n : Human::joint_names) options.joint_names.emplace_back(n);
   HumanStatePublisher publisher(options);
   if (a.wait_readers > 0 && !publisher.wait_for_readers(a.wait_readers, a.wait_timeout)) {

@@ -121,7 +121,9 @@ TEST(StreamDds, DeliversEverySampleInOrderBetweenProcesses) {
 
 TEST(StreamDds, RejectsAndCountsOutOfRangeSamples) {
   HumanStateBox box;
-  HumanStateReader reader(box, {});
+  platform::dds::ReaderOptions options;
+  options.use_listener = false;  // the reader's own waitset thread (the other test: the listener)
+  HumanStateReader reader(box, options);
   const dds_entity_t pp = dds_create_participant(DDS_DOMAIN_DEFAULT, nullptr, nullptr);
   ASSERT_GT(pp, 0);
   dds_qos_t* qos = msg::make_stream_qos(0.01, 1);

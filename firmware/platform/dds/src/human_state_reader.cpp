@@ -34,8 +34,15 @@ HumanStateReader::HumanStateReader(HumanStateBox& box, ReaderOptions options)
   const dds_entity_t topic = check(
       dds_create_topic(participant_, &ergolift_msgs_msg_dds__HumanState__desc, msg::kHumanStateTopic, qos, nullptr),
       "dds_create_topic");
-  reader_ = check(dds_create_reader(participant_, topic, qos, nullptr), "dds_create_reader");
+  dds_listener_t* listener = nullptr;
+  if (options_.use_listener) {
+    listener = dds_create_listener(this);
+    dds_lset_data_available(listener, &HumanStateReader::on_data_available);
+  }
+  reader_ = check(dds_create_reader(participant_, topic, qos, listener), "dds_create_reader");
+  if (listener) dds_delete_listener(listener);
   dds_delete_qos(qos);
+  if (options_.use_listener) return;
   waitset_ = check(dds_create_waitset(participant_), "dds_create_waitset");
   const dds_entity_t readcond = check(dds_create_readcondition(reader_, DDS_ANY_STATE), "dds_create_readcondition");
   check(dds_waitset_attach(waitset_, readcond, reader_), "dds_waitset_attach");
@@ -44,38 +51,57 @@ HumanStateReader::HumanStateReader(HumanStateBox& box, ReaderOptions options)
   thread_ = std::thread([this] { run(); });
 }
 
+void HumanStateReader::on_data_available(int /*reader*/, void* self) {
+  static_cast<HumanStateReader*>(self)->drain();
+}
+
 HumanStateReader::~HumanStateReader() {
   stop_.store(true);
-  dds_set_guardcondition(guard_, true);
+  if (guard_ > 0) dds_set_guardcondition(guard_, true);
   if (thread_.joinable()) thread_.join();
-  dds_delete(participant_);
+  dds_delete(participant_);  // also waits for a listener call in progress
 }
 
 void HumanStateReader::run() {
+  while (!stop_.load(std::memory_order_relaxed)) {
+    dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(100));
+    drain();
+  }
+}
+
+// Takes every sample available. The seqlock has one writer: if a drain is in progress on
+// another thread, the call leaves a note and that drain takes the new samples too.
+void HumanStateReader::drain() {
+  pending_.store(true, std::memory_order_release);
+  while (!draining_.exchange(true, std::memory_order_acquire)) {
+    while (pending_.exchange(false, std::memory_order_acq_rel)) take_all();
+    draining_.store(false, std::memory_order_release);
+    if (!pending_.load(std::memory_order_acquire)) return;
+  }
+}
+
+void HumanStateReader::take_all() {
   // One preallocated sample: the type is fixed-size, so take() copies into it.
   ergolift_msgs_msg_dds__HumanState_ m;
   void* samples[1] = {&m};
   dds_sample_info_t info[1];
   HumanStateSample out;
-  while (!stop_.load(std::memory_order_relaxed)) {
-    dds_waitset_wait(waitset_, nullptr, 0, DDS_MSECS(100));
-    for (;;) {
-      const dds_return_t n = dds_take(reader_, samples, info, 1, 1);
-      if (n <= 0) break;
-      if (!info[0].valid_data) continue;
-      const std::int64_t now = realtime_ns();
-      received_.fetch_add(1, std::memory_order_relaxed);
-      msg::from_dds(m, out.state);
-      const msg::HumanStateCheck c = msg::check(out.state, options_.bounds);
-      if (c != msg::HumanStateCheck::ok) {
-        rejected_[static_cast<int>(c)].fetch_add(1, std::memory_order_relaxed);
-        continue;
-      }
-      out.receive_stamp_ns = now;
-      box_.store(out);
-      accepted_.fetch_add(1, std::memory_order_relaxed);
-      if (options_.on_sample) options_.on_sample(out);
+  for (;;) {
+    const dds_return_t n = dds_take(reader_, samples, info, 1, 1);
+    if (n <= 0) break;
+    if (!info[0].valid_data) continue;
+    const std::int64_t now = realtime_ns();
+    received_.fetch_add(1, std::memory_order_relaxed);
+    msg::from_dds(m, out.state);
+    const msg::HumanStateCheck c = msg::check(out.state, options_.bounds);
+    if (c != msg::HumanStateCheck::ok) {
+      rejected_[static_cast<int>(c)].fetch_add(1, std::memory_order_relaxed);
+      continue;
     }
+    out.receive_stamp_ns = now;
+    box_.store(out);
+    accepted_.fetch_add(1, std::memory_order_relaxed);
+    if (options_.on_sample) options_.on_sample(out);
   }
 }
 

@@ -3,7 +3,7 @@
 // synthetic motion, and publish it over DDS (see human_state_publisher.hpp).
 //
 //   ergolift stream --input FILE|mvnx:FILE|synthetic [--rate HZ] [--count N]
-//                   [--duration S] [--wait-readers N] [--wait-timeout S] [--quiet]
+//                   [--duration S] [--wait-readers N] [--wait-timeout S] [--loop-only] [--quiet]
 //
 //   --input         an ergolift recording (host/perception/README.md), an Xsens MVNX file
 //                   (mvnx:FILE), or a synthetic motion of the paper's human model
@@ -12,6 +12,7 @@
 //   --duration S    length of the synthetic motion (default 10 s)
 //   --wait-readers N   wait for N readers of rt/ergolift/human_state before publishing
 //   --wait-timeout S   how long to wait for them (default 10 s; exit 1 if they do not come)
+//   --loop-only     publish only the loop topic, not the ROS 2 topics
 //   --quiet         no summary on stderr
 // Exit status: 0 done, 1 runtime failure (DDS, readers not found), 2 bad input or arguments.
 // Errors are one line on stderr naming the file, line or element and the value.

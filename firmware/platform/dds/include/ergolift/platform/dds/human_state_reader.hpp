@@ -1,7 +1,9 @@
 #pragma once
 // Robot side of the human-state stream.
 //
-//   HumanStateReader   a non-real-time thread: takes every sample of rt/ergolift/human_state
+//   HumanStateReader   a non-real-time thread (Cyclone's receive thread through a
+//                      data-available listener, the default, or a thread of its own waiting
+//                      on a waitset): takes every sample of rt/ergolift/human_state
 //                      (Cyclone DDS, QoS in ergolift/msg/human_state_dds.hpp), rejects the
 //                      ones with out-of-range values (msg::check, counted by kind), stamps the
 //                      arrival time and stores the newest in a SeqLock.
@@ -39,6 +41,9 @@ struct ReaderOptions {
   // Reader history (keep last N): a reader thread that was descheduled drains the burst
   // in order; the tick still sees only the newest sample.
   int history_depth = 16;
+  // true: take samples in Cyclone's receive thread (data-available listener), which saves
+  // one thread wake-up per sample; false: a thread of the reader's own waits on a waitset.
+  bool use_listener = true;
   msg::HumanStateBounds bounds;
   // Called on the reader thread for every accepted sample (tests, logging); may allocate.
   std::function<void(const HumanStateSample&)> on_sample;
@@ -59,6 +64,9 @@ class HumanStateReader {
 
  private:
   void run();
+  void drain();
+  void take_all();
+  static void on_data_available(int reader, void* self);
 
   HumanStateBox& box_;
   ReaderOptions options_;
@@ -67,6 +75,7 @@ class HumanStateReader {
   int waitset_ = 0;
   int guard_ = 0;
   std::atomic<bool> stop_{false};
+  std::atomic<bool> draining_{false}, pending_{false};
   std::atomic<std::uint64_t> received_{0}, accepted_{0};
   std::array<std::atomic<std::uint64_t>, 5> rejected_{};
   std::thread thread_;
