@@ -131,6 +131,7 @@ class DriveMaster {
       if (joint_of_node_[d.bus][d.node] != kNoJoint) return ConfigStatus::duplicate_node_id;
       if (!d.scaling.valid()) return ConfigStatus::bad_scaling;
       joint_of_node_[d.bus][d.node] = static_cast<std::uint8_t>(j);
+      bus_joints_[d.bus][drives_on_bus[d.bus]] = static_cast<std::uint8_t>(j);
       slot_[j] = static_cast<std::uint8_t>(drives_on_bus[d.bus]++);
     }
     for (std::size_t b = 0; b < config.bus_count; ++b)
@@ -338,9 +339,10 @@ class DriveMaster {
     out.clear();
     if (bus >= config_.bus_count) return;
     const BusSettings& settings = config_.buses[bus];
-    for (std::size_t j = 0; j < config_.joint_count; ++j) {
+    const std::size_t count = drives_on_bus_[bus];
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t j = bus_joints_[bus][k];
       const DriveSettings& d = config_.joints[j];
-      if (d.bus != bus) continue;
       Runtime& r = runtime_[j];
       if (enable_ && r.nmt != canopen::NmtState::operational) {
         if (r.nmt_retry == 0) {
@@ -356,9 +358,9 @@ class DriveMaster {
       packed = out.push();
       if (packed != nullptr) pdo::begin_packed(settings.packed_cob_id, drives_on_bus_[bus], *packed);
     }
-    for (std::size_t j = 0; j < config_.joint_count; ++j) {
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t j = bus_joints_[bus][k];
       const DriveSettings& d = config_.joints[j];
-      if (d.bus != bus) continue;
       Runtime& r = runtime_[j];
       const cia402::State state = feedback_[j].state;
       if (state != cia402::State::fault) r.fault_reset_pending = false;
@@ -460,7 +462,8 @@ class DriveMaster {
 
   Config config_{};
   std::array<std::array<std::uint8_t, canopen::kMaxNodeId + 1>, MaxBuses> joint_of_node_{};
-  std::array<std::uint8_t, MaxJoints> slot_{};
+  std::array<std::uint8_t, MaxJoints> slot_{};  // position of a joint among its bus's drives
+  std::array<std::array<std::uint8_t, MaxJoints>, MaxBuses> bus_joints_{};  // drives of a bus
   std::array<std::size_t, MaxBuses> drives_on_bus_{};
   std::array<Runtime, MaxJoints> runtime_{};
   std::array<JointFeedback, MaxJoints> feedback_{};
