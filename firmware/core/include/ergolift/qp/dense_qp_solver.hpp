@@ -95,7 +95,6 @@ class DenseQpSolver {
     elimination_.resize(n, n_eq);
     HZ_.setZero(n, n);
     H_reduced_.setZero(n, n);
-    llt_ = Eigen::LLT<ReducedMatrix>(n);
     J_.setZero(n, n);
     R_.setZero(n, n);
     for (Vector* v : {&x_, &w_, &g_reduced_, &d_, &z_, &r_, &u_, &b_active_, &work_, &work2_,

@@ -44,102 +44,117 @@ class EqualityElimination {
   // Returns false if the equalities are inconsistent.
   template <typename MatrixEq, typename VectorEq>
   bool compute(const MatrixEq& A_eq, const VectorEq& b_eq, double rank_tolerance) noexcept {
-    const int n = n_;
-    const int m = n_eq_;
-    E_ = A_eq.transpose();
-    rhs_ = b_eq;
-    for (int i = 0; i < n; ++i) var_order_(i) = i;
-    for (int c = 0; c < m; ++c) eq_order_(c) = c;
-    const double largest = m > 0 ? E_.cwiseAbs().maxCoeff() : 0.0;
-    const double threshold = rank_tolerance * std::max(largest, 1e-300);
-    // Equalities in the given order; for each, the variable with the largest coefficient
-    // (partial pivoting). An equality whose remaining coefficients are all below the
-    // threshold depends on the previous ones: it moves behind the independent ones.
-    int k = 0;
-    int last = m;  // equalities [last, m) are dependent
-    while (k < last && k < n) {
-      Eigen::Index row = 0;
-      const double best = E_.col(k).tail(n - k).cwiseAbs().maxCoeff(&row);
-      if (!(best > threshold)) {
-        --last;
-        if (last != k) {
-          E_.col(k).swap(E_.col(last));
-          std::swap(rhs_(k), rhs_(last));
-          std::swap(eq_order_(k), eq_order_(last));
-        }
-        continue;
-      }
-      const int best_row = k + static_cast<int>(row);
-      if (best_row != k) {
-        E_.row(k).swap(E_.row(best_row));
-        std::swap(var_order_(k), var_order_(best_row));
-      }
-      const double pivot = E_(k, k);
-      for (int c = k + 1; c < m; ++c) {
-        const double f = E_(k, c) / pivot;
-        E_.col(c) -= f * E_.col(k);
-        E_(k, c) = 0.0;
-        L_(c, k) = f;
-        rhs_(c) -= f * rhs_(k);
-      }
-      ++k;
-    }
-    rank_ = k;
-    const int r = rank_;
-    // Dependent equalities: their reduced right-hand side must vanish.
-    const double rhs_scale = std::max(1.0, m > 0 ? b_eq.cwiseAbs().maxCoeff() : 0.0);
-    for (int c = r; c < m; ++c) {
-      if (std::abs(rhs_(c)) > 1e3 * rank_tolerance * rhs_scale) return false;
-    }
-    // x_p: basic variables from U₁ x_B = rhs, the others zero.
-    work_.head(r) = rhs_.head(r);
-    for (int j = r - 1; j >= 0; --j) {
-      const double xj = work_(j) / E_(j, j);
-      work_(j) = xj;
-      // U₁(i, j) = E(j, i) for i < j: a row of E (strided, r is small).
-      for (int i = 0; i < j; ++i) work_(i) -= E_(j, i) * xj;
-    }
-    x_p_.setZero();
-    for (int j = 0; j < r; ++j) x_p_(var_order_(j)) = work_(j);
-    // Z: rows of the basic variables hold −U₁⁻¹U₂, the free ones the identity.
-    const int free = n - r;
-    Z_.resize(n, free);
-    Z_.setZero();
-    // X = U₁⁻¹U₂ by back substitution on its rows, kept as the columns of Xᵀ (only their
-    // last n − r entries are used; a compile-time length when A_eq has full rank).
-    constexpr int kFullRankFree = (N > 0 && NEq >= 0 && NEq < N) ? N - NEq : Eigen::Dynamic;
-    if (kFullRankFree != Eigen::Dynamic && free == kFullRankFree) {
-      solve_x<kFullRankFree>(r, free);
+    if constexpr (NEq == 0) {
+      (void)A_eq;
+      (void)b_eq;
+      (void)rank_tolerance;
+      rank_ = 0;
+      x_p_.setZero();
+      Z_.setIdentity(n_, n_);
+      return true;
     } else {
-      solve_x<Eigen::Dynamic>(r, free);
+      const int n = n_;
+      const int m = n_eq_;
+      E_ = A_eq.transpose();
+      rhs_ = b_eq;
+      for (int i = 0; i < n; ++i) var_order_(i) = i;
+      for (int c = 0; c < m; ++c) eq_order_(c) = c;
+      const double largest = m > 0 ? E_.cwiseAbs().maxCoeff() : 0.0;
+      const double threshold = rank_tolerance * std::max(largest, 1e-300);
+      // Equalities in the given order; for each, the variable with the largest coefficient
+      // (partial pivoting). An equality whose remaining coefficients are all below the
+      // threshold depends on the previous ones: it moves behind the independent ones.
+      int k = 0;
+      int last = m;  // equalities [last, m) are dependent
+      while (k < last && k < n) {
+        Eigen::Index row = 0;
+        const double best = E_.col(k).tail(n - k).cwiseAbs().maxCoeff(&row);
+        if (!(best > threshold)) {
+          --last;
+          if (last != k) {
+            E_.col(k).swap(E_.col(last));
+            std::swap(rhs_(k), rhs_(last));
+            std::swap(eq_order_(k), eq_order_(last));
+          }
+          continue;
+        }
+        const int best_row = k + static_cast<int>(row);
+        if (best_row != k) {
+          E_.row(k).swap(E_.row(best_row));
+          std::swap(var_order_(k), var_order_(best_row));
+        }
+        const double pivot = E_(k, k);
+        for (int c = k + 1; c < m; ++c) {
+          const double f = E_(k, c) / pivot;
+          E_.col(c) -= f * E_.col(k);
+          E_(k, c) = 0.0;
+          L_(c, k) = f;
+          rhs_(c) -= f * rhs_(k);
+        }
+        ++k;
+      }
+      rank_ = k;
+      const int r = rank_;
+      // Dependent equalities: their reduced right-hand side must vanish.
+      const double rhs_scale = std::max(1.0, m > 0 ? b_eq.cwiseAbs().maxCoeff() : 0.0);
+      for (int c = r; c < m; ++c) {
+        if (std::abs(rhs_(c)) > 1e3 * rank_tolerance * rhs_scale) return false;
+      }
+      // x_p: basic variables from U₁ x_B = rhs, the others zero.
+      work_.head(r) = rhs_.head(r);
+      for (int j = r - 1; j >= 0; --j) {
+        const double xj = work_(j) / E_(j, j);
+        work_(j) = xj;
+        // U₁(i, j) = E(j, i) for i < j: a row of E (strided, r is small).
+        for (int i = 0; i < j; ++i) work_(i) -= E_(j, i) * xj;
+      }
+      x_p_.setZero();
+      for (int j = 0; j < r; ++j) x_p_(var_order_(j)) = work_(j);
+      // Z: rows of the basic variables hold −U₁⁻¹U₂, the free ones the identity.
+      const int free = n - r;
+      Z_.resize(n, free);
+      Z_.setZero();
+      // X = U₁⁻¹U₂ by back substitution on its rows, kept as the columns of Xᵀ (only their
+      // last n − r entries are used; a compile-time length when A_eq has full rank).
+      constexpr int kFullRankFree = (N > 0 && NEq >= 0 && NEq < N) ? N - NEq : Eigen::Dynamic;
+      if (kFullRankFree != Eigen::Dynamic && free == kFullRankFree) {
+        solve_x<kFullRankFree>(r, free);
+      } else {
+        solve_x<Eigen::Dynamic>(r, free);
+      }
+      for (int j = 0; j < r; ++j) {
+        Z_.row(var_order_(j)) = -Xt_.col(j).segment(r, free).transpose();
+      }
+      for (int s = 0; s < free; ++s) Z_(var_order_(r + s), s) = 1.0;
+  return true;
     }
-    for (int j = 0; j < r; ++j) {
-      Z_.row(var_order_(j)) = -Xt_.col(j).segment(r, free).transpose();
-    }
-    for (int s = 0; s < free; ++s) Z_(var_order_(r + s), s) = 1.0;
-    return true;
   }
 
   // Multipliers y of the equalities such that A_eqᵀ y = v (v in the range of A_eqᵀ);
   // dependent equalities get zero.
   template <typename VectorN, typename VectorEq>
   void solve_transposed(const VectorN& v, VectorEq& y) noexcept {
-    const int r = rank_;
-    // Uᵀ t = (P v)_B: forward substitution, Uᵀ(j, k) = E(j, k) for j ≥ k.
-    for (int k = 0; k < r; ++k) work_(k) = v(var_order_(k));
-    for (int k = 0; k < r; ++k) {
-      const double tk = work_(k) / E_(k, k);
-      work_(k) = tk;
-      work_.segment(k + 1, r - k - 1) -= tk * E_.col(k).segment(k + 1, r - k - 1);
+    if constexpr (NEq == 0) {
+      (void)v;
+      (void)y;
+    } else {
+      const int r = rank_;
+      // Uᵀ t = (P v)_B: forward substitution, Uᵀ(j, k) = E(j, k) for j ≥ k.
+      for (int k = 0; k < r; ++k) work_(k) = v(var_order_(k));
+      for (int k = 0; k < r; ++k) {
+        const double tk = work_(k) / E_(k, k);
+        work_(k) = tk;
+        work_.segment(k + 1, r - k - 1) -= tk * E_.col(k).segment(k + 1, r - k - 1);
+      }
+      // Lᵀ ŷ = t with ŷ = 0 for dependent equalities (Lᵀ unit upper triangular): backward.
+      for (int k = r - 1; k >= 0; --k) {
+        double sum = work_(k);
+        for (int c = k + 1; c < r; ++c) sum -= L_(c, k) * work_(c);
+        work_(k) = sum;
+      }
+      y.setZero();
+      for (int c = 0; c < r; ++c) y(eq_order_(c)) = work_(c);
     }
-    // Lᵀ ŷ = t with ŷ = 0 for dependent equalities (Lᵀ unit upper triangular): backward.
-    for (int k = r - 1; k >= 0; --k) {
-      double sum = work_(k);
-      for (int c = k + 1; c < r; ++c) sum -= L_(c, k) * work_(c);
-      work_(k) = sum;
-    }
-    y.setZero();
-    for (int c = 0; c < r; ++c) y(eq_order_(c)) = work_(c);
   }
 
   [[nodiscard]] int rank() const noexcept { return rank_; }

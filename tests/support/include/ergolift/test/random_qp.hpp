@@ -20,6 +20,7 @@ struct RandomQpOptions {
   double bounded_variable_fraction = 0.5;
   double gradient_scale = 10.0;    // larger pushes the optimum onto more constraints
   double hessian_regularisation = 1e-2;
+  double equal_bounds_fraction = 0.0;  // rows and variables with l = u (at x0)
 };
 
 // Holds the factors of one instance so that it can be perturbed smoothly (a control loop).
@@ -52,7 +53,10 @@ class RandomQpSequence {
       const double slack = unit(rng_) < options_.tight_fraction ? 0.0 : unit(rng_);
       const double other = 0.5 + unit(rng_);
       const double kind = unit(rng_);
-      if (kind < options_.two_sided_fraction) {
+      if (unit(rng_) < options_.equal_bounds_fraction) {
+        slack_lower_(i) = 0.0;
+        slack_upper_(i) = 0.0;
+      } else if (kind < options_.two_sided_fraction) {
         slack_lower_(i) = slack;
         slack_upper_(i) = other;
       } else if (kind < 0.5 * (1.0 + options_.two_sided_fraction)) {
@@ -67,6 +71,10 @@ class RandomQpSequence {
       const bool bounded = unit(rng_) < options_.bounded_variable_fraction;
       slack_lx_(k) = bounded ? 0.5 + unit(rng_) : inf;
       slack_ux_(k) = bounded ? 0.5 + unit(rng_) : inf;
+      if (unit(rng_) < options_.equal_bounds_fraction) {
+        slack_lx_(k) = 0.0;
+        slack_ux_(k) = 0.0;
+      }
     }
   }
 
