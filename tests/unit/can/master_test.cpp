@@ -74,6 +74,24 @@ TEST(DriveMaster, EnablesTheTwentyTwoPaperDrivesThroughTheStateMachine) {
   EXPECT_EQ(h.overruns(), 0u);
 }
 
+TEST(DriveMaster, QuickStopThenEnableAgain) {
+  DriveHarness h(test::paper_drives());
+  h.torques().assign(22, 1.0);
+  h.master().request_enable();
+  h.steps(10);
+  ASSERT_TRUE(h.master().all_enabled());
+  h.master().request_quick_stop();
+  h.steps(3);
+  for (std::size_t j = 0; j < 22; ++j) {
+    EXPECT_EQ(h.drive(j).state(), can::cia402::State::quick_stop_active);
+    EXPECT_EQ(h.drive(j).last_transition(), 11);
+    EXPECT_EQ(h.drive(j).commanded_torque(), 0.0);
+  }
+  h.master().request_enable();  // 12 (disable voltage), then 2, 3, 4
+  h.steps(8);
+  EXPECT_TRUE(h.master().all_enabled());
+}
+
 TEST(DriveMaster, CarriesTorqueAndFeedbackInSiUnitsBothWays) {
   for (const auto& config : {test::paper_drives(), classic_two_drives()}) {
     DriveHarness h(config);

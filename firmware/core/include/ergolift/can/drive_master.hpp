@@ -151,6 +151,7 @@ class DriveMaster {
     last_timestamp_.fill(0);
     events_.clear();
     enable_ = false;
+    quick_stop_ = false;
     started_ = false;
     cycle_ = 0;
   }
@@ -158,13 +159,23 @@ class DriveMaster {
   // Walk every drive to operation enabled; drives in fault get one fault reset per call.
   void request_enable() noexcept {
     enable_ = true;
+    quick_stop_ = false;
     for (std::size_t j = 0; j < config_.joint_count; ++j) {
       runtime_[j].fault_reset_pending = true;
       runtime_[j].nmt_retry = 0;
     }
   }
   // Disable voltage on every drive (torque off).
-  void request_disable() noexcept { enable_ = false; }
+  void request_disable() noexcept {
+    enable_ = false;
+    quick_stop_ = false;
+  }
+  // Quick stop (transition 11): drives in operation enabled brake by their quick stop
+  // option code and stay in quick stop active; the others get disable voltage. Torque off.
+  void request_quick_stop() noexcept {
+    enable_ = false;
+    quick_stop_ = true;
+  }
 
   // Joint torque [N m] for the next emit(); sent only while the drive is operation enabled.
   void set_torque(std::size_t joint, double tau) noexcept {
@@ -367,6 +378,9 @@ class DriveMaster {
       pdo::Command command;
       command.controlword =
           cia402::master_controlword(state, enable_, r.fault_reset_pending, r.last_controlword);
+      if (quick_stop_ && (state == cia402::State::operation_enabled ||
+                          state == cia402::State::quick_stop_active))
+        command.controlword = cia402::controlword::quick_stop;
       if ((command.controlword & cia402::controlword::fault_reset) != 0)
         r.fault_reset_pending = false;  // one reset attempt per request
       command.mode = cia402::kCyclicSynchronousTorque;
@@ -394,6 +408,7 @@ class DriveMaster {
     return frames_on_unknown_bus_;
   }
   [[nodiscard]] bool enable_requested() const noexcept { return enable_; }
+  [[nodiscard]] bool quick_stop_requested() const noexcept { return quick_stop_; }
   [[nodiscard]] bool all_enabled() const noexcept {
     for (std::size_t j = 0; j < config_.joint_count; ++j)
       if (feedback_[j].status != JointStatus::ok) return false;
@@ -471,6 +486,7 @@ class DriveMaster {
   std::array<std::int64_t, MaxBuses> last_timestamp_{};
   EventQueue<EventCapacity> events_{};
   bool enable_ = false;
+  bool quick_stop_ = false;
   bool started_ = false;
   std::uint64_t cycle_ = 0;
   std::uint64_t frames_on_unknown_bus_ = 0;
