@@ -12,3 +12,6 @@ target_link_libraries(ergolift_platform_can PUBLIC ergolift_core PRIVATE yaml-cp
 
 add_executable(ergolift-can-plan tools/can_plan_main.cpp)
 target_link_libraries(ergolift-can-plan PRIVATE ergolift_platform_can)
+
+# Other platform components live in their own subfolders (e.g. dds/).
+ergolift_add_subdirectories()
