@@ -23,7 +23,7 @@ using Master = can::DriveMaster<32, 16>;
 
 platform::DrivesConfig load(bool classic) {
   auto r = platform::load_drives_config(std::string(ERGOLIFT_SOURCE_DIR) +
-                                        "/models/scenarios/paper_drives.yaml");
+                                        "/models/scenarios/paper.yaml");
   if (!r.ok) {
     std::fprintf(stderr, "%s\n", r.error.c_str());
     std::exit(1);

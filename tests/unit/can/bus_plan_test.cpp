@@ -16,7 +16,7 @@ using namespace ergolift;
 using platform::BitStuffing;
 
 const std::string kPaperDrives =
-    std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper_drives.yaml";
+    std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml";
 
 TEST(BusPlan, FrameBitCounts) {
   // Classic 8-byte frame: 111 bits without stuff bits, 24 more in the worst case.

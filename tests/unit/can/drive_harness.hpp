@@ -121,7 +121,7 @@ class DriveHarness {
 
 inline platform::DrivesConfig paper_drives() {
   const auto r = platform::load_drives_config(std::string(ERGOLIFT_SOURCE_DIR) +
-                                              "/models/scenarios/paper_drives.yaml");
+                                              "/models/scenarios/paper.yaml");
   EXPECT_TRUE(r.ok) << r.error;
   return r.config;
 }

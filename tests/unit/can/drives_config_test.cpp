@@ -13,7 +13,7 @@ namespace {
 using namespace ergolift;
 
 const std::string kPaperDrives =
-    std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper_drives.yaml";
+    std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml";
 const std::string kPaper = std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml";
 
 std::string read_text(const std::string& p) {

@@ -60,7 +60,7 @@ struct BusPlan {
 BusPlan compute_bus_plan(const DrivesConfig& config);
 
 // False and one line naming the file, the bus (its line) and the load when a bus is above
-// the limit, e.g. "paper_drives.yaml:14: drives.buses[left_leg]: load 79.4 % ...".
+// the limit, e.g. "paper.yaml:14: drives.buses[left_leg]: load 79.4 % ...".
 bool check_bus_plan(const DrivesConfig& config, const BusPlan& plan, std::string& error);
 
 // A human-readable table of the plan (several lines).
