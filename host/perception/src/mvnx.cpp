@@ -19,13 +19,20 @@ namespace {
 
 using tinyxml2::XMLElement;
 
+// "<name>" (built by appending: GCC 12 warns falsely on "<" + std::string).
+std::string tag(const char* name) {
+  std::string t("<");
+  t.append(name).append(">");
+  return t;
+}
+
 [[noreturn]] void fail(const std::string& path, int line, const std::string& what) {
   throw InputError(path + ":" + std::to_string(line) + ": " + what);
 }
 
 const XMLElement* child(const std::string& path, const XMLElement* e, const char* name) {
   const XMLElement* c = e->FirstChildElement(name);
-  if (!c) fail(path, e->GetLineNum(), "<" + std::string(e->Name()) + "> has no <" + name + ">");
+  if (!c) fail(path, e->GetLineNum(), tag(e->Name()) + " has no " + tag(name));
   return c;
 }
 
@@ -42,7 +49,7 @@ std::vector<double> numbers(const std::string& path, const XMLElement* e) {
     const double v = std::strtod(p, &end);
     if (end == p || errno == ERANGE) {
       std::string token(p, std::min<std::size_t>(std::strcspn(p, " \t\r\n"), 32));
-      fail(path, e->GetLineNum(), "<" + std::string(e->Name()) + ">: '" + token + "' is not a number");
+      fail(path, e->GetLineNum(), tag(e->Name()) + ": '" + token + "' is not a number");
     }
     out.push_back(v);
     p = end;
@@ -54,7 +61,7 @@ std::vector<double> counted(const std::string& path, const XMLElement* e, std::s
                             const std::string& what) {
   std::vector<double> v = numbers(path, e);
   if (v.size() != per * n)
-    fail(path, e->GetLineNum(), "<" + std::string(e->Name()) + "> has " + std::to_string(v.size()) +
+    fail(path, e->GetLineNum(), tag(e->Name()) + " has " + std::to_string(v.size()) +
                                     " values, expected " + std::to_string(per * n) + " (" +
                                     std::to_string(per) + " per " + what + ")");
   return v;
@@ -64,7 +71,7 @@ std::vector<std::string> labels(const std::string& path, const XMLElement* list,
   std::vector<std::string> out;
   for (const XMLElement* e = list->FirstChildElement(item); e; e = e->NextSiblingElement(item)) {
     const char* label = e->Attribute("label");
-    if (!label || !*label) fail(path, e->GetLineNum(), "<" + std::string(item) + "> without a label");
+    if (!label || !*label) fail(path, e->GetLineNum(), tag(item) + " without a label");
     out.push_back(label);
   }
   return out;

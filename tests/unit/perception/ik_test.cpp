@@ -2,12 +2,15 @@
 // the reference humanSubject03 model (31 driven joints): accuracy without and with noise,
 // joint limits, recovery after a 100 ms drop-out of every sensor, allocation-free update.
 #include <cstdio>
+#include <filesystem>
+#include <unistd.h>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "ergolift/gen/paper/human/model.hpp"
 #include "ergolift/gen/perception_reference/human/model.hpp"
+#include "ergolift/perception/mvnx.hpp"
 #include "ergolift/test/heap_counter.hpp"
 #include "ik_support.hpp"
 
@@ -121,6 +124,72 @@ TYPED_TEST(IkTest, KeepsTheStateWithoutValidSensorsAndRejectsBadTimeSteps) {
   EXPECT_EQ(ik->update(std::nan(""), none, 0u).status, IkStatus::bad_time_step);
   EXPECT_FALSE(ik->add_sensor(-1));
   EXPECT_FALSE(ik->add_sensor(Model::n_frames));
+}
+
+// The reference human through an MVNX file written here (segment orientations, positions,
+// angular velocities, free accelerations), read back and estimated: legs still, so both
+// feet stay in contact (MVNX has no shoes), upper body and trunk moving.
+TEST(IkFromMvnx, ReferenceHumanTracksWithinOneDegree) {
+  using Model = Reference;
+  auto motion = SyntheticHuman<Model>::default_motion(17);
+  for (int j = 0; j < Model::n_joints; ++j) {
+    const std::string_view n = Model::joint_names[j];
+    if (n.find("Hip") != n.npos || n.find("Knee") != n.npos || n.find("Ankle") != n.npos) motion[j].amplitude = 0.0;
+  }
+  ergolift::rbd::Configuration<Model> q0;
+  q0.p_IB = {0.0, 0.0, 1.0};
+  SyntheticHuman<Model> human(motion, q0, frame_index<Model>("l_sole"));
+  SyntheticSettings s;
+  s.rate = 60.0;
+  s.duration = 4.0;
+  std::vector<ergolift::rbd::Configuration<Model>> truth;
+  const auto sensors = ergolift::perception::test::imu_frames<Model>();
+  const Recording synthetic = human.record(sensors, {}, s, &truth);
+
+  Mvnx m;
+  m.frame_rate = s.rate;
+  std::vector<std::pair<std::string, std::string>> mapping;
+  for (const auto& f : sensors) {
+    m.segments.push_back(f.substr(0, f.size() - 4));
+    mapping.push_back({m.segments.back(), f});
+  }
+  m.sensors = m.segments;
+  for (std::size_t i = 0; i < synthetic.frames.size(); ++i) {
+    MvnxFrame f;
+    f.t = synthetic.frames[i].t;
+    f.index = static_cast<int>(i);
+    for (std::size_t k = 0; k < sensors.size(); ++k) {
+      const ImuSample& x = synthetic.frames[i].imus[k];
+      const Eigen::Matrix3d R = x.q_IS.toRotationMatrix();
+      f.segment_orientation.push_back(x.q_IS);
+      f.segment_position.push_back(human.frame_pose(f.t, frame_index<Model>(sensors[k])).translation());
+      f.segment_angular_velocity.push_back(R * x.omega_S);
+      f.sensor_free_acceleration.push_back(R * x.acc_S - Eigen::Vector3d(0, 0, 9.81));
+    }
+    m.frames.push_back(f);
+  }
+  const auto path = std::filesystem::temp_directory_path() / ("ergolift_ik_" + std::to_string(::getpid()) + ".mvnx");
+  write_mvnx(path.string(), m);
+  Recording rec = to_recording(read_mvnx(path.string()), mapping, false, path.string());
+  std::filesystem::remove(path);
+
+  auto est = std::make_unique<HumanEstimator<Model>>(rec, HumanEstimatorSettings{}, path.string());
+  ergolift::msg::HumanState state;
+  double sum2 = 0.0;
+  long n = 0;
+  for (std::size_t i = 0; i < rec.frames.size(); ++i) {
+    ASSERT_TRUE(est->step(rec.frames[i], state));
+    if (rec.frames[i].t < 0.5) continue;
+    for (int j = 0; j < Model::n_joints; ++j) {
+      const double d = est->ik().configuration().s[j] - truth[i].s[j];
+      sum2 += d * d;
+      ++n;
+    }
+  }
+  const double rms = std::sqrt(sum2 / n);
+  std::printf("[ figures ] humanSubject03 from MVNX at 60 Hz: joint RMS %.4f deg\n", rms / kDeg);
+  EXPECT_LE(rms, 1.0 * kDeg);
+  EXPECT_EQ(est->diagnostics().total(), 0u);
 }
 
 }  // namespace

@@ -21,6 +21,11 @@
 #include "ergolift/msg/dds_config.hpp"
 #include "ergolift/msg/human_state_dds.hpp"
 #include "ergolift/platform/dds/human_state_reader.hpp"
+#include "ergolift/gen/paper/human/model.hpp"
+#include "ergolift/perception/dynamical_ik.hpp"
+#include "ergolift/perception/mvnx.hpp"
+#include "ergolift/perception/recording.hpp"
+#include "ergolift/perception/synthetic.hpp"
 #include "ros2_types.h"
 
 namespace {
@@ -216,6 +221,55 @@ TEST(StreamCommandLine, ReportsBadInputInOneLine) {
   r = run_stream("--input synthetic --bogus");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.output, "ergolift stream: unknown option '--bogus'\n");
+}
+
+TEST(StreamCommandLine, PublishesRecordingsAndMvnxFiles) {
+  using Human = gen::paper::human::Model;
+  using namespace perception;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ergolift_stream_test";
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> sensors;
+  for (const auto& name : Human::frame_names)
+    if (name.size() > 4 && name.substr(name.size() - 4) == "_imu") sensors.emplace_back(name);
+  rbd::Configuration<Human> q0;
+  SyntheticHuman<Human> human(SyntheticHuman<Human>::default_motion(4), q0, frame_index<Human>("l_sole"));
+  SyntheticSettings s;
+  s.duration = 0.5;
+  s.rate = 100.0;
+  s.shoe_loaded = {true, false};
+  Recording rec = human.record(sensors, {{"l_shoe", "l_shoe_front_ft", "l_shoe_rear_ft"},
+                                         {"r_shoe", "r_shoe_front_ft", "r_shoe_rear_ft"}}, s);
+  rec.frames[10].imus[0].q_IS.coeffs() *= 2.0;  // reported, skipped, the run goes on
+  const std::string file = (dir / "walk.rec").string();
+  write_recording(file, rec);
+  ProcessRun r = run_stream("--input " + file + " --rate 1000 --loop-only");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("published 50 samples of 50 frames"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("quaternion_not_unit: 1 (first: " + file + ":"), std::string::npos) << r.output;
+
+  // The same motion as an MVNX file with Xsens segment names.
+  const std::vector<std::pair<std::string, std::string>> segments = {
+      {"Pelvis", "pelvis_imu"}, {"T8", "upper_trunk_imu"}, {"RightUpperArm", "r_upper_arm_imu"},
+      {"LeftUpperLeg", "l_thigh_imu"}};
+  Mvnx m;
+  m.frame_rate = s.rate;
+  for (const auto& [label, frame] : segments) m.segments.push_back(label);
+  for (std::size_t i = 0; i < rec.frames.size(); ++i) {
+    MvnxFrame f;
+    f.t = rec.frames[i].t;
+    f.index = static_cast<int>(i);
+    for (const auto& [label, frame] : segments) {
+      const Eigen::Isometry3d X = human.frame_pose(f.t, frame_index<Human>(frame));
+      f.segment_orientation.emplace_back(X.linear());
+      f.segment_position.push_back(X.translation());
+    }
+    m.frames.push_back(f);
+  }
+  const std::string mvnx = (dir / "walk.mvnx").string();
+  write_mvnx(mvnx, m);
+  r = run_stream("--input mvnx:" + mvnx + " --rate 1000 --loop-only");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("published 50 samples"), std::string::npos) << r.output;
 }
 
 }  // namespace
