@@ -97,13 +97,21 @@ bool HumanStatePublisher::wait_for_readers(int readers, double timeout_s) {
 
 bool HumanStatePublisher::publish(msg::HumanState& x) {
   Impl& d = *impl_;
+  // The ROS 2 topics first, the loop topic last: its stamp is the moment of its own write,
+  // and the receiving side is not disturbed by the inspection topics right after it.
+  bool ok = true;
+  if (d.options.ros_topics) ok = publish_ros(x);
   x.publish_stamp_ns = realtime_ns();
   ergolift_msgs_msg_dds__HumanState_ m;
   msg::to_dds(x, m);
-  bool ok = dds_write(d.loop_writer, &m) == DDS_RETCODE_OK;
-  if (!d.options.ros_topics) return ok;
+  ok &= dds_write(d.loop_writer, &m) == DDS_RETCODE_OK;
+  return ok;
+}
 
-  const std::int64_t t = x.publish_stamp_ns;
+bool HumanStatePublisher::publish_ros(const msg::HumanState& x) {
+  Impl& d = *impl_;
+  bool ok = true;
+  const std::int64_t t = realtime_ns();
   char* world = d.world.data();
   sensor_msgs_msg_dds__JointState_ js{};
   stamp(js.header, t, world);

@@ -35,6 +35,10 @@ struct Arguments {
   double wait_timeout = 10.0;
   bool quiet = false;
   bool ros_topics = true;
+  bool noise = false;
+  unsigned seed = 1;
+  std::vector<perception::DropOut> dropouts;
+  std::string write_recording;
 };
 
 double positive(const std::string& option, const std::string& value) {
@@ -61,9 +65,19 @@ Arguments parse(int argc, char** argv) {
     else if (o == "--wait-timeout") a.wait_timeout = positive(o, value());
     else if (o == "--quiet") a.quiet = true;
     else if (o == "--loop-only") a.ros_topics = false;
+    else if (o == "--noise") a.noise = true;
+    else if (o == "--seed") a.seed = static_cast<unsigned>(positive(o, value()));
+    else if (o == "--dropout") {
+      const std::string v = value();
+      const auto comma = v.find(',');
+      if (comma == std::string::npos) throw InputError("ergolift stream: --dropout: '" + v + "' is not START,DURATION");
+      a.dropouts.push_back({positive(o + " start", v.substr(0, comma)), positive(o + " duration", v.substr(comma + 1)), -1});
+    }
+    else if (o == "--write-recording") a.write_recording = value();
     else if (o == "-h" || o == "--help") throw InputError(
         "usage: ergolift stream --input FILE|mvnx:FILE|synthetic [--rate HZ] [--count N] "
-        "[--duration S] [--wait-readers N] [--wait-timeout S] [--loop-only] [--quiet]");
+        "[--duration S] [--noise] [--seed N] [--dropout START,DURATION] [--write-recording FILE] "
+        "[--wait-readers N] [--wait-timeout S] [--loop-only] [--quiet]");
     else throw InputError("ergolift stream: unknown option '" + o + "'");
   }
   if (a.input.empty()) throw InputError("ergolift stream: --input FILE|mvnx:FILE|synthetic is required");
@@ -92,6 +106,15 @@ perception::Recording load(const Arguments& a) {
     s.rate = a.rate > 0.0 ? a.rate : 100.0;
     s.duration = a.count > 0 ? a.count / s.rate : a.duration;
     s.shoe_loaded = {true, false};
+    if (a.noise) {
+      s.noise.orientation_sigma = 0.5 * M_PI / 180.0;
+      s.noise.gyro_sigma = 0.02;
+      s.noise.gyro_bias_sigma = 0.01;
+      s.noise.acc_sigma = 0.05;
+      s.noise.wrench_sigma = 2.0;
+    }
+    s.noise.seed = a.seed;
+    s.dropouts = a.dropouts;
     return human.record(sensors, {{"l_shoe", "l_shoe_front_ft", "l_shoe_rear_ft"},
                                   {"r_shoe", "r_shoe_front_ft", "r_shoe_rear_ft"}}, s);
   }
@@ -110,8 +133,15 @@ perception::Recording load(const Arguments& a) {
 }
 
 int run(const Arguments& a) {
+  if ((a.noise || !a.dropouts.empty()) && a.input != "synthetic")
+    throw InputError("ergolift stream: --noise and --dropout apply to --input synthetic only");
   perception::Recording rec = load(a);
   const std::string source = a.input;
+  if (!a.write_recording.empty()) {
+    perception::write_recording(a.write_recording, rec);
+    if (!a.quiet) std::fprintf(stderr, "ergolift stream: wrote %zu frames to %s\n", rec.frames.size(), a.write_recording.c_str());
+    return 0;
+  }
   auto estimator = std::make_unique<perception::HumanEstimator<Human>>(rec, perception::HumanEstimatorSettings{}, source);
 
   PublisherOptions options;

@@ -218,6 +218,12 @@ TEST(StreamCommandLine, ReportsBadInputInOneLine) {
   EXPECT_EQ(r.output, "ergolift stream: --rate: 'fast' is not a positive number\n");
   r = run_stream("--rate 10");
   EXPECT_EQ(r.status, 2);
+  r = run_stream("--input " + missing + " --noise");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "ergolift stream: --noise and --dropout apply to --input synthetic only\n");
+  r = run_stream("--input synthetic --dropout 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.output, "ergolift stream: --dropout: '1' is not START,DURATION\n");
   r = run_stream("--input synthetic --bogus");
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.output, "ergolift stream: unknown option '--bogus'\n");
@@ -246,6 +252,15 @@ TEST(StreamCommandLine, PublishesRecordingsAndMvnxFiles) {
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("published 50 samples of 50 frames"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("quaternion_not_unit: 1 (first: " + file + ":"), std::string::npos) << r.output;
+
+  // A synthetic recording with noise and a drop-out, written by the command itself.
+  const std::string written = (dir / "synthetic.rec").string();
+  r = run_stream("--input synthetic --rate 100 --duration 1 --noise --seed 5 --dropout 0.5,0.1 --write-recording " + written);
+  EXPECT_EQ(r.status, 0) << r.output;
+  const Recording back = read_recording(written);
+  ASSERT_EQ(back.frames.size(), 100u);
+  EXPECT_FALSE(back.frames[52].imus[0].valid);
+  EXPECT_TRUE(back.frames[62].imus[0].valid);
 
   // The same motion as an MVNX file with Xsens segment names.
   const std::vector<std::pair<std::string, std::string>> segments = {

@@ -10,7 +10,7 @@
 //   rt/human/momentum_rate        geometry_msgs/WrenchStamped frame "world", about the CoM
 //   rt/human/{l,r}_shoe_{front,rear}/wrench  geometry_msgs/WrenchStamped, oriented as world
 //                                 at the FT sensor origin, frame_id the FT frame's name
-// Header stamps are the publish time (CLOCK_REALTIME).
+// Header stamps are the publish time (CLOCK_REALTIME) of the ROS 2 messages.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -39,10 +39,12 @@ class HumanStatePublisher {
 
   // Waits up to timeout_s for at least `readers` matched readers of the loop topic.
   bool wait_for_readers(int readers, double timeout_s);
-  // Stamps publish_stamp_ns and writes every topic. Returns false if a write failed.
+  // Writes the ROS 2 topics, then stamps publish_stamp_ns and writes the loop topic.
+  // Returns false if a write failed.
   bool publish(msg::HumanState& state);
 
  private:
+  bool publish_ros(const msg::HumanState& state);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
