@@ -52,24 +52,34 @@ inline void update_body_inertias(Workspace<Model>& ws) noexcept {
     constexpr double m = Model::mass[b];
     constexpr Sym3 Ic = Model::I_C[b];
     const Eigen::Matrix3d& R = ws.R_IB[b];
-    Eigen::Matrix3d I;
-    // Rotate the inertia about the centre of mass to inertial axes: R * I_C * R^T.
+    // Rotate the inertia about the centre of mass to inertial axes, I = R * I_C * R^T,
+    // computing the six distinct entries only: I_ij = row_i(R I_C) . row_j(R).
+    Eigen::Matrix3d A;  // R * I_C
     if constexpr (is_diagonal(Ic)) {
-      I.noalias() = (Ic[0] * R.col(0)) * R.col(0).transpose();
-      I.noalias() += (Ic[1] * R.col(1)) * R.col(1).transpose();
-      I.noalias() += (Ic[2] * R.col(2)) * R.col(2).transpose();
+      A.col(0) = Ic[0] * R.col(0);
+      A.col(1) = Ic[1] * R.col(1);
+      A.col(2) = Ic[2] * R.col(2);
     } else {
-      const Eigen::Matrix3d RI = R * to_eigen(Ic);
-      I.noalias() = RI * R.transpose();
+      A.noalias() = R * to_eigen(Ic);
     }
-    // Parallel axis theorem: I_B = I_C + m (|c|^2 1 - c c^T) = I_C + (h.c) 1 - h c^T.
+    double xx = A.row(0).dot(R.row(0)), yy = A.row(1).dot(R.row(1)), zz = A.row(2).dot(R.row(2));
+    double xy = A.row(0).dot(R.row(1)), xz = A.row(0).dot(R.row(2)), yz = A.row(1).dot(R.row(2));
+    // Parallel axis theorem: I_B = I_C + m (|c|^2 1 - c c^T) with h = m c.
     if constexpr (m != 0.0) {
       const Eigen::Vector3d& h = ws.h_B[b];
-      const Eigen::Vector3d c = h / m;
-      I.noalias() -= h * c.transpose();
-      I.diagonal().array() += h.dot(c);
+      const Eigen::Vector3d c = h * (1.0 / m);
+      xx += h.y() * c.y() + h.z() * c.z();
+      yy += h.x() * c.x() + h.z() * c.z();
+      zz += h.x() * c.x() + h.y() * c.y();
+      xy -= h.x() * c.y();
+      xz -= h.x() * c.z();
+      yz -= h.y() * c.z();
     }
-    ws.I_B[b] = I;
+    Eigen::Matrix3d& I = ws.I_B[b];
+    I(0, 0) = xx; I(1, 1) = yy; I(2, 2) = zz;
+    I(0, 1) = I(1, 0) = xy;
+    I(0, 2) = I(2, 0) = xz;
+    I(1, 2) = I(2, 1) = yz;
   });
   ws.inertias_valid = true;
 }
