@@ -57,11 +57,11 @@ HumanStatePublisher::HumanStatePublisher(const PublisherOptions& options) : impl
   d.options = options;
   msg::use_default_dds_config();
   d.participant = check(dds_create_participant(DDS_DOMAIN_DEFAULT, nullptr, nullptr), "dds_create_participant");
-  dds_qos_t* loop_qos = msg::make_stream_qos(options.period_s, 1);
+  dds_qos_t* loop_qos = msg::make_stream_qos(4.0 * options.period_s, 1);
   d.loop_writer = d.writer(&ergolift_msgs_msg_dds__HumanState__desc, msg::kHumanStateTopic, loop_qos);
   dds_delete_qos(loop_qos);
   if (options.ros_topics) {
-    dds_qos_t* qos = msg::make_stream_qos(options.period_s, 8);
+    dds_qos_t* qos = msg::make_stream_qos(4.0 * options.period_s, 8);
     d.joints_writer = d.writer(&sensor_msgs_msg_dds__JointState__desc, msg::kJointStatesTopic, qos);
     d.pose_writer = d.writer(&geometry_msgs_msg_dds__PoseStamped__desc, msg::kBasePoseTopic, qos);
     d.twist_writer = d.writer(&geometry_msgs_msg_dds__TwistStamped__desc, msg::kBaseTwistTopic, qos);

@@ -89,7 +89,6 @@ int main(int argc, char** argv) {
   std::uint64_t last_seq = 0, out_of_order = 0;
   platform::dds::HumanStateBox box;
   platform::dds::ReaderOptions options;
-  options.expected_period_s = 1.0 / rate;
   options.use_listener = !waitset;
   options.on_sample = [&](const platform::dds::HumanStateSample& s) {
     std::lock_guard<std::mutex> lock(mutex);

@@ -65,7 +65,6 @@ TEST(StreamDds, DeliversEverySampleInOrderBetweenProcesses) {
   std::mutex mutex;
   std::vector<std::uint64_t> sequence;
   platform::dds::ReaderOptions options;
-  options.expected_period_s = 1.0 / 200.0;
   options.on_sample = [&](const HumanStateSample& s) {
     std::lock_guard<std::mutex> lock(mutex);
     sequence.push_back(s.state.sequence_number);
@@ -124,6 +123,33 @@ TEST(StreamDds, DeliversEverySampleInOrderBetweenProcesses) {
   dds_delete(pp);
 }
 
+TEST(StreamDds, SlowPublisherMatchesTheDefaultReaderAndSilenceMissesDeadlines) {
+  HumanStateBox box;
+  HumanStateReader reader(box, {});  // requests a 0.25 s deadline; 20 Hz offers 0.2 s
+  const ProcessRun r = run_stream("--input synthetic --rate 20 --count 10 --wait-readers 1 --wait-timeout 20 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(reader.statistics().accepted, 10u);
+  EXPECT_EQ(reader.statistics().deadline_missed, 0u);
+
+  // A writer that stays but falls silent: the reader counts missed deadlines.
+  const dds_entity_t pp = dds_create_participant(DDS_DOMAIN_DEFAULT, nullptr, nullptr);
+  dds_qos_t* qos = msg::make_stream_qos(0.1, 1);
+  const dds_entity_t topic =
+      dds_create_topic(pp, &ergolift_msgs_msg_dds__HumanState__desc, msg::kHumanStateTopic, qos, nullptr);
+  const dds_entity_t writer = dds_create_writer(pp, topic, qos, nullptr);
+  dds_delete_qos(qos);
+  for (int i = 0; i < 200 && reader.matched_writers() < 1; ++i) std::this_thread::sleep_for(10ms);
+  msg::HumanState x;
+  x.n_joints = 29;
+  x.sequence_number = 1;
+  ergolift_msgs_msg_dds__HumanState_ m;
+  msg::to_dds(x, m);
+  ASSERT_EQ(dds_write(writer, &m), DDS_RETCODE_OK);
+  std::this_thread::sleep_for(700ms);
+  EXPECT_GE(reader.statistics().deadline_missed, 1u);
+  dds_delete(pp);
+}
+
 TEST(StreamDds, RejectsAndCountsOutOfRangeSamples) {
   HumanStateBox box;
   platform::dds::ReaderOptions options;
@@ -131,7 +157,7 @@ TEST(StreamDds, RejectsAndCountsOutOfRangeSamples) {
   HumanStateReader reader(box, options);
   const dds_entity_t pp = dds_create_participant(DDS_DOMAIN_DEFAULT, nullptr, nullptr);
   ASSERT_GT(pp, 0);
-  dds_qos_t* qos = msg::make_stream_qos(0.01, 1);
+  dds_qos_t* qos = msg::make_stream_qos(0.04, 1);
   const dds_entity_t topic =
       dds_create_topic(pp, &ergolift_msgs_msg_dds__HumanState__desc, msg::kHumanStateTopic, qos, nullptr);
   const dds_entity_t writer = dds_create_writer(pp, topic, qos, nullptr);

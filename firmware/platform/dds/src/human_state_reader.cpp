@@ -30,7 +30,7 @@ HumanStateReader::HumanStateReader(HumanStateBox& box, ReaderOptions options)
     : box_(box), options_(std::move(options)) {
   msg::use_default_dds_config();
   participant_ = check(dds_create_participant(DDS_DOMAIN_DEFAULT, nullptr, nullptr), "dds_create_participant");
-  dds_qos_t* qos = msg::make_stream_qos(options_.expected_period_s, options_.history_depth);
+  dds_qos_t* qos = msg::make_stream_qos(options_.deadline_s, options_.history_depth);
   const dds_entity_t topic = check(
       dds_create_topic(participant_, &ergolift_msgs_msg_dds__HumanState__desc, msg::kHumanStateTopic, qos, nullptr),
       "dds_create_topic");

@@ -9,8 +9,10 @@
 //   history      keep last: writer 1 on the loop topic, reader 16 (the robot's reader thread
 //                drains a burst in order if it was descheduled; the tick still sees only the
 //                newest); 8 on the ROS 2 topics.
-//   deadline     4 publishing periods (writer offers, reader requests): a missed
-//                deadline is counted on both sides and shows a stalled stream.
+//   deadline     the writer offers 4 publishing periods; the robot's reader requests
+//                0.25 s by default (DDS matches only if offered <= requested, so this
+//                accepts publishers from 16 Hz up). A missed deadline is counted on both
+//                sides and shows a stalled stream.
 //   durability   volatile; liveliness automatic.
 #include <cstdint>
 #include <cstring>
@@ -36,13 +38,13 @@ inline constexpr const char* kShoeWrenchTopics[kShoeWrenches] = {               
 static_assert(sizeof(ergolift_msgs_msg_dds__HumanState_::s) / sizeof(double) == kMaxHumanJoints,
               "human_state.idl and human_state.hpp disagree on the joint capacity");
 
-// The QoS above; the caller deletes it with dds_delete_qos(). period_s <= 0: no deadline.
-inline dds_qos_t* make_stream_qos(double period_s, int depth) {
+// The QoS above; the caller deletes it with dds_delete_qos(). deadline_s <= 0: no deadline.
+inline dds_qos_t* make_stream_qos(double deadline_s, int depth) {
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, depth);
   dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
-  if (period_s > 0.0) dds_qset_deadline(qos, static_cast<dds_duration_t>(4.0 * period_s * 1e9));
+  if (deadline_s > 0.0) dds_qset_deadline(qos, static_cast<dds_duration_t>(deadline_s * 1e9));
   return qos;
 }
 

@@ -37,7 +37,9 @@ struct ReaderStatistics {
 };
 
 struct ReaderOptions {
-  double expected_period_s = 0.01;  // for the deadline QoS (4 periods)
+  // Requested deadline (s): a publisher matches if it offers at most this (ergolift-stream
+  // offers 4 periods), and a longer silence is counted in deadline_missed.
+  double deadline_s = 0.25;
   // Reader history (keep last N): a reader thread that was descheduled drains the burst
   // in order; the tick still sees only the newest sample.
   int history_depth = 16;
