@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <type_traits>
 
 #include "ergolift/sim/mjcf_builder.hpp"
 #include "ergolift/sim/mujoco_model.hpp"
@@ -224,6 +225,93 @@ TYPED_TEST(Oracle, DynamicsHaveTheirStructure) {
   }
   worst.print(K::agent);
   std::printf("  [%s] min eigenvalue of M         %.3g\n", K::agent, min_lambda);
+}
+
+// One agent's generated M, h and frame Jacobians at a random state, written into MuJoCo's
+// state of a model with several agents.
+template <class K>
+struct AgentState {
+  using Kernels = K;
+  using Model = typename K::Model;
+  typename K::Configuration q;
+  typename K::Velocity nu, h;
+  typename K::Workspace ws;
+  typename K::MassMatrix M;
+  MujocoAgentIndex a;
+
+  AgentState(std::mt19937& rng, const MujocoAgentIndex& index, mjData* d) : a(index) {
+    q = check::random_configuration<Model>(rng);
+    nu = check::random_velocity<Model>(rng, 2.0);
+    K::forward_kinematics(q, ws);
+    K::mass_matrix(ws, M);
+    K::bias_forces(ws, nu, h);
+    write_qpos(a, q.p_IB, q.R_IB, q.s, d->qpos);
+    write_qvel(a, q.R_IB, nu, d->qvel);
+  }
+  Eigen::MatrixXd T(const mjModel* m) const { return mixed_to_mujoco_velocity(m, a, q.R_IB); }
+};
+
+// The coupled world (robot, human and box in one MuJoCo model, as the simulator builds
+// it): M and h are block diagonal with the agents' generated blocks, and every frame's
+// Jacobian has the agent's generated Jacobian in its columns and zeros elsewhere.
+TEST(CoupledOracle, OneMujocoModelOfAllAgentsHasTheGeneratedBlocks) {
+  const ModelIR& ir_r = ergolift::oracle::scenario_ir(Robot::scenario, Robot::agent);
+  const ModelIR& ir_h = ergolift::oracle::scenario_ir(Human::scenario, Human::agent);
+  const ModelIR& ir_o = ergolift::oracle::scenario_ir(Object::scenario, Object::agent);
+  MjcfOptions options;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(1.0, 0.5, 0.2);
+  options.base_poses = {Eigen::Isometry3d::Identity(), X, X.inverse()};
+  const MjcfDocument doc = build_mjcf({&ir_r, &ir_h, &ir_o}, options);
+  const MjModelPtr m = load_mjcf(doc.xml);
+  const MjDataPtr d(mj_makeData(m.get()));
+  const int nv = Robot::Model::nv + Human::Model::nv + Object::Model::nv;
+  ASSERT_EQ(m->nv, nv);
+  std::mt19937 rng(5);
+  double worst_M = 0, worst_h = 0, worst_J = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    AgentState<Robot> r(rng, index_agent(m.get(), doc.agents[0]), d.get());
+    AgentState<Human> h(rng, index_agent(m.get(), doc.agents[1]), d.get());
+    AgentState<Object> o(rng, index_agent(m.get(), doc.agents[2]), d.get());
+    mj_fwdPosition(m.get(), d.get());
+    mj_fwdVelocity(m.get(), d.get());
+    Eigen::MatrixXd T(m->nv, nv);
+    T << r.T(m.get()), h.T(m.get()), o.T(m.get());
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nv, nv);
+    Eigen::VectorXd hh(nv);
+    const int nr = Robot::Model::nv, nh = Human::Model::nv, no = Object::Model::nv;
+    M.block(0, 0, nr, nr) = r.M;
+    M.block(nr, nr, nh, nh) = h.M;
+    M.block(nr + nh, nr + nh, no, no) = o.M;
+    hh << r.h, h.h, o.h;
+    worst_M = std::max(worst_M, rel(T.transpose() * dense_mass_matrix(m.get(), d.get()) * T, M));
+    worst_h = std::max(worst_h,
+                       rel(T.transpose() * Eigen::Map<Eigen::VectorXd>(d->qfrc_bias, m->nv), hh));
+    // Jacobians of every frame with a site, in the coupled velocity.
+    Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp(3, m->nv), jacr(3, m->nv);
+    auto check_frames = [&](auto& agent, int offset) {
+      using K = typename std::remove_reference_t<decltype(agent)>::Kernels;
+      for (int f = 0; f < K::Model::n_frames; ++f) {
+        if (agent.a.site[f] < 0) continue;
+        typename K::FrameJacobian J;
+        K::frame_jacobian(agent.ws, f, J);
+        Eigen::MatrixXd J_all = Eigen::MatrixXd::Zero(6, nv);
+        J_all.block(0, offset, 6, K::Model::nv) = J;
+        mj_jacSite(m.get(), d.get(), jacp.data(), jacr.data(), agent.a.site[f]);
+        Eigen::MatrixXd J_mj(6, m->nv);
+        J_mj << jacp, jacr;
+        worst_J = std::max(worst_J, rel(J_mj * T, J_all));
+      }
+    };
+    check_frames(r, 0);
+    check_frames(h, nr);
+    check_frames(o, nr + nh);
+  }
+  EXPECT_LT(worst_M, 1e-9);
+  EXPECT_LT(worst_h, 1e-9);
+  EXPECT_LT(worst_J, 1e-9);
+  std::printf("  coupled: max relative errors M %.3g, h %.3g, frame Jacobians %.3g\n", worst_M,
+              worst_h, worst_J);
 }
 
 // A URDF joint's transform at value s (fixed joints: s is ignored).
