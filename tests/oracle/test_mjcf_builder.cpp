@@ -344,6 +344,27 @@ TEST(MjcfBuilder, MasslessLeafIsRejectedWithItsName) {
   }
 }
 
+// What the simulator adds on top: joint ranges, a ground, actuators.
+TEST(MjcfBuilder, OptionsAddRangesAndExtraElements) {
+  ModelIR ir = tree(true);
+  ir.bodies[1].limits = {-0.5, 0.75, 1.0, 10.0};
+  MjcfOptions options;
+  options.joint_ranges = true;
+  options.timestep = 0.002;
+  options.worldbody_extra = "    <geom name=\"ground\" type=\"plane\" size=\"5 5 0.1\"/>\n";
+  options.model_extra = "  <actuator><motor name=\"a\" joint=\"tree/a_joint\"/></actuator>\n";
+  const MjcfDocument doc = build_mjcf({&ir}, options);
+  const MjModelPtr m = load_mjcf(doc.xml);
+  const int j = mj_name2id(m.get(), mjOBJ_JOINT, "tree/a_joint");
+  ASSERT_GE(j, 0);
+  EXPECT_EQ(m->jnt_limited[j], 1);
+  EXPECT_EQ(m->jnt_range[2 * j], -0.5);
+  EXPECT_EQ(m->jnt_range[2 * j + 1], 0.75);
+  EXPECT_EQ(m->opt.timestep, 0.002);
+  EXPECT_EQ(m->ngeom, 1);
+  EXPECT_EQ(m->nu, 1);
+}
+
 TEST(MjcfBuilder, SeveralAgentsGetPrefixedNames) {
   ModelIR a = tree(true), b = tree(false);
   a.name = "robot";

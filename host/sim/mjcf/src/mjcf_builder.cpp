@@ -1,6 +1,7 @@
 #include "ergolift/sim/mjcf_builder.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -149,7 +150,10 @@ class AgentWriter {
       out << pad << "  <joint name=\"" << escaped(layout_.mj_joint[b]) << "\" type=\""
           << (revolute ? "hinge" : "slide") << "\" pos=\"" << vec(X_TB.translation())
           << "\" axis=\"" << vec(X_TB.linear() * body.axis) << "\"";
-      if (options_.joint_ranges) {
+      const auto& lim = body.limits;
+      const bool ranged = options_.joint_ranges && std::isfinite(lim.lower) &&
+                          std::isfinite(lim.upper) && lim.lower < lim.upper;
+      if (ranged) {
         out << " limited=\"true\" range=\"" << num(body.limits.lower) << " "
             << num(body.limits.upper) << "\"";
       } else {

@@ -48,6 +48,7 @@ struct MjcfOptions {
   std::vector<Eigen::Isometry3d> base_poses;
   bool frame_sites = true;        // a site per IR frame
   bool joint_ranges = false;      // write the IR's position limits as joint ranges
+                                  // (joints with infinite or empty limits stay unlimited)
   // Extra MJCF, inserted verbatim: inside <worldbody> before the agents (ground, lights),
   // and inside <mujoco> after <worldbody> (contact, actuator, sensor, equality sections).
   std::string worldbody_extra;
