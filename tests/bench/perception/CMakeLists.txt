@@ -3,6 +3,11 @@
 #                      reference humanSubject03 with 18)
 #   bench_dds_latency  publisher (ergolift-stream, another process) to the robot-side hand-off
 #                      on loopback, beside ddsperf ping-pong on the same machine
+# The robot-side reader (added here if firmware/platform has not added it).
+if(NOT TARGET ergolift_platform_dds)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/firmware/platform/dds ${PROJECT_BINARY_DIR}/firmware/platform/dds)
+endif()
+
 add_executable(bench_ik bench_ik.cpp)
 target_link_libraries(bench_ik PRIVATE ergolift_perception ergolift_gen_paper
   ergolift_gen_perception_reference benchmark::benchmark)

@@ -1,6 +1,11 @@
 # Human-state stream tests: the lock-free hand-off and the tick-side monitor; DDS between
 # processes on loopback (ergolift-stream publishing, the robot-side reader here); rejection
 # of out-of-range samples; the command line's errors.
+# The robot-side reader (added here if firmware/platform has not added it).
+if(NOT TARGET ergolift_platform_dds)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/firmware/platform/dds ${PROJECT_BINARY_DIR}/firmware/platform/dds)
+endif()
+
 add_executable(test_stream_handoff handoff_test.cpp)
 target_link_libraries(test_stream_handoff PRIVATE ergolift_platform_dds ergolift_test_heap_counter
   GTest::gtest_main)
