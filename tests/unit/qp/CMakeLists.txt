@@ -1,0 +1,19 @@
+# Solver tests: one executable, several translation units (they build in parallel).
+add_executable(test_qp_solver test_qp_random.cpp test_qp_cases.cpp test_qp_warm_start.cpp)
+target_link_libraries(test_qp_solver PRIVATE ergolift_core ergolift_test_random_qp
+                      ergolift_test_heap_counter GTest::gtest_main)
+target_compile_definitions(test_qp_solver PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
+gtest_discover_tests(test_qp_solver DISCOVERY_TIMEOUT 60)
+
+add_executable(test_qp_file test_qp_file.cpp)
+target_link_libraries(test_qp_file PRIVATE ergolift_qp_file ergolift_test_random_qp
+                      GTest::gtest_main)
+gtest_discover_tests(test_qp_file DISCOVERY_TIMEOUT 60)
+
+# The ergolift-qp program on a dumped file: exit 0 (optimal) and the expected solution.
+add_test(NAME ergolift_qp.solves_dumped_file
+         COMMAND ergolift-qp ${CMAKE_CURRENT_SOURCE_DIR}/data/two_variables.qp)
+set_tests_properties(ergolift_qp.solves_dumped_file PROPERTIES
+                     PASS_REGULAR_EXPRESSION "status +optimal \\(0\\)")
+add_test(NAME ergolift_qp.rejects_missing_file COMMAND ergolift-qp /nonexistent/problem.qp)
+set_tests_properties(ergolift_qp.rejects_missing_file PROPERTIES WILL_FAIL TRUE)

@@ -1,0 +1,119 @@
+// Tests of the QP instance text format (host/qp/README.md).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "ergolift/qp/dense_qp_solver.hpp"
+#include "ergolift/qp_file/problem_file.hpp"
+#include "ergolift/test/random_qp.hpp"
+
+namespace {
+
+using ergolift::qp_file::DynamicProblem;
+
+bool same(const DynamicProblem& a, const DynamicProblem& b) {
+  const auto eq = [](const auto& x, const auto& y) {
+    if (x.rows() != y.rows() || x.cols() != y.cols()) return false;
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+      const double u = x.data()[i];
+      const double v = y.data()[i];
+      if (!(u == v || (std::isnan(u) && std::isnan(v)))) return false;
+    }
+    return true;
+  };
+  return eq(a.H, b.H) && eq(a.g, b.g) && eq(a.A_eq, b.A_eq) && eq(a.b_eq, b.b_eq) &&
+         eq(a.A, b.A) && eq(a.l, b.l) && eq(a.u, b.u) && eq(a.lx, b.lx) && eq(a.ux, b.ux);
+}
+
+TEST(QpFile, RoundTripIsExact) {
+  auto problem = std::make_unique<ergolift::qp::Problem<48, 32, 150>>();
+  ergolift::test::RandomQpSequence<48, 32, 150> sequence(1);
+  sequence.get(*problem);
+  const DynamicProblem original = ergolift::qp_file::to_dynamic(*problem);
+  const std::string path = ::testing::TempDir() + "qp_round_trip.qp";
+  std::string error;
+  ASSERT_TRUE(ergolift::qp_file::write_problem(path, original, error)) << error;
+  DynamicProblem loaded;
+  ASSERT_TRUE(ergolift::qp_file::read_problem(path, loaded, error)) << error;
+  EXPECT_TRUE(same(original, loaded));
+  // And it solves to the same answer as the fixed-size instance.
+  auto fixed = std::make_unique<ergolift::qp::Problem<48, 32, 150>>();
+  ASSERT_TRUE(ergolift::qp_file::to_fixed(loaded, *fixed));
+  auto solver = std::make_unique<ergolift::qp::DenseQpSolver<48, 32, 150>>();
+  auto result = std::make_unique<ergolift::qp::Result<48, 32, 150>>();
+  EXPECT_EQ(solver->solve(*fixed, *result), ergolift::qp::QpStatus::optimal);
+  std::remove(path.c_str());
+}
+
+TEST(QpFile, SmallSizesAndEmptySections) {
+  DynamicProblem p;
+  p.resize(2, 0, 0);
+  p.H << 2.0, 0.5, 0.5, 1.0;
+  p.g << -1.0, std::numeric_limits<double>::denorm_min();
+  p.lx << -std::numeric_limits<double>::infinity(), 0.0;
+  p.ux << 1e300, std::numeric_limits<double>::infinity();
+  const std::string text = ergolift::qp_file::format_problem(p);
+  DynamicProblem q;
+  std::string error;
+  ASSERT_TRUE(ergolift::qp_file::parse_problem(text, "mem", q, error)) << error;
+  EXPECT_TRUE(same(p, q));
+}
+
+std::string parse_error(const std::string& text) {
+  DynamicProblem p;
+  std::string error;
+  EXPECT_FALSE(ergolift::qp_file::parse_problem(text, "bad.qp", p, error));
+  return error;
+}
+
+const char* kValid =
+    "ergolift-qp-problem 1\n"
+    "sizes 2 1 1\n"
+    "H\n1 0\n0 1\n"
+    "g\n-1 -1\n"
+    "A_eq\n1 1\n"
+    "b_eq\n1\n"
+    "A\n1 -1\n"
+    "l\n-inf\n"
+    "u\n0.5\n"
+    "lx\n0 0\n"
+    "ux\ninf inf\n";
+
+TEST(QpFile, ValidTextParses) {
+  DynamicProblem p;
+  std::string error;
+  ASSERT_TRUE(ergolift::qp_file::parse_problem(kValid, "ok.qp", p, error)) << error;
+  EXPECT_EQ(p.num_variables(), 2);
+  EXPECT_EQ(p.u(0), 0.5);
+}
+
+TEST(QpFile, ErrorsNameFileLineAndValue) {
+  std::string text = kValid;
+  text.replace(text.find("0.5"), 3, "0.5x");
+  EXPECT_EQ(parse_error(text), "bad.qp:17: expected a number for u(0), got '0.5x'");
+
+  text = kValid;
+  text.replace(text.find("A_eq"), 4, "Aeq");
+  EXPECT_EQ(parse_error(text), "bad.qp:8: expected 'A_eq', got 'Aeq'");
+
+  EXPECT_EQ(parse_error(std::string(kValid) + "7\n"),
+            "bad.qp:22: expected the end of the file, got '7'");
+  EXPECT_EQ(parse_error("ergolift-qp-problem 1\nsizes 2 x 1\n"),
+            "bad.qp:2: expected n_eq (equalities) (a non-negative integer), got 'x'");
+  EXPECT_EQ(parse_error("ergolift-qp-problem 2\n"), "bad.qp:1: expected format version 1, got '2'");
+  EXPECT_EQ(parse_error("something else"), "bad.qp:1: expected 'ergolift-qp-problem', got 'something'");
+  const std::string truncated = std::string(kValid).substr(0, std::string(kValid).find("lx"));
+  EXPECT_EQ(parse_error(truncated), "bad.qp:18: expected 'lx', got 'end of file'");
+}
+
+TEST(QpFile, MissingFile) {
+  DynamicProblem p;
+  std::string error;
+  EXPECT_FALSE(ergolift::qp_file::read_problem("/nonexistent/x.qp", p, error));
+  EXPECT_EQ(error, "/nonexistent/x.qp: cannot open the file");
+}
+
+}  // namespace
