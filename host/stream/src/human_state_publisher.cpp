@@ -88,8 +88,12 @@ bool HumanStatePublisher::wait_for_readers(int readers, double timeout_s) {
   while (std::chrono::steady_clock::now() < until) {
     dds_publication_matched_status_t st;
     if (dds_get_publication_matched_status(impl_->loop_writer, &st) == DDS_RETCODE_OK &&
-        static_cast<int>(st.current_count) >= readers)
+        static_cast<int>(st.current_count) >= readers) {
+      // Discovery is two-sided: give the readers time to match this writer as well, since
+      // best-effort samples written before that are lost.
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
       return true;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return false;

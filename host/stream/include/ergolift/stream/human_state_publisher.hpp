@@ -37,7 +37,8 @@ class HumanStatePublisher {
   HumanStatePublisher(const HumanStatePublisher&) = delete;
   HumanStatePublisher& operator=(const HumanStatePublisher&) = delete;
 
-  // Waits up to timeout_s for at least `readers` matched readers of the loop topic.
+  // Waits up to timeout_s for at least `readers` matched readers of the loop topic, then
+  // 0.1 s more so that they have matched this writer too (best effort drops earlier samples).
   bool wait_for_readers(int readers, double timeout_s);
   // Writes the ROS 2 topics, then stamps publish_stamp_ns and writes the loop topic.
   // Returns false if a write failed.
