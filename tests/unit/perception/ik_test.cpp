@@ -192,4 +192,45 @@ TEST(IkFromMvnx, ReferenceHumanTracksWithinOneDegree) {
   EXPECT_EQ(est->diagnostics().total(), 0u);
 }
 
+// Too few sensors for the arm: only the pelvis and the hand. The arm's joints are then
+// redundant (the normal equations are singular without damping); the damped solve stays
+// finite and bounded, reaches the hand's orientation and keeps the joint limits.
+TYPED_TEST(IkTest, DampingKeepsARedundantChainBounded) {
+  using Model = TypeParam;
+  const bool project = Model::n_joints == 29;
+  const int pelvis = frame_index<Model>(project ? "pelvis_imu" : "Pelvis_imu");
+  const int hand = frame_index<Model>(project ? "l_hand_imu" : "LeftHand_imu");
+  ASSERT_GE(pelvis, 0);
+  ASSERT_GE(hand, 0);
+  ergolift::rbd::Configuration<Model> q0, target;
+  target.s = SyntheticHuman<Model>(SyntheticHuman<Model>::default_motion(21), q0).joints(0.7);
+  ergolift::rbd::Workspace<Model> ws;
+  ergolift::rbd::forward_kinematics<Model>(target, ws);
+  std::vector<ImuSample> m(2);
+  m[0].valid = m[1].valid = true;
+  m[0].q_IS = Eigen::Quaterniond(ergolift::rbd::frame_pose<Model>(ws, pelvis).linear());
+  m[1].q_IS = Eigen::Quaterniond(ergolift::rbd::frame_pose<Model>(ws, hand).linear());
+  auto ik = std::make_unique<DynamicalIk<Model>>();
+  ik->add_sensor(pelvis);
+  ik->add_sensor(hand);
+  ik->reset(q0);
+  double max_speed = 0.0;
+  for (int i = 0; i < 300; ++i) {
+    const IkResult r = ik->update(0.01, m, 0u);
+    ASSERT_TRUE(ik->velocity().allFinite());
+    ASSERT_TRUE(std::isfinite(r.residual));
+    max_speed = std::max(max_speed, ik->velocity().template tail<Model::n_joints>().cwiseAbs().maxCoeff());
+  }
+  ergolift::rbd::forward_kinematics<Model>(ik->configuration(), ws);
+  const Eigen::AngleAxisd e(m[1].q_IS.toRotationMatrix() * ergolift::rbd::frame_pose<Model>(ws, hand).linear().transpose());
+  std::printf("[ figures ] %s, pelvis and hand only: hand orientation error %.4f deg, max joint speed %.2f rad/s\n",
+              label<Model>().c_str(), e.angle() / kDeg, max_speed);
+  EXPECT_LE(e.angle(), 1.0 * kDeg);
+  EXPECT_LE(max_speed, 20.0);
+  for (int j = 0; j < Model::n_joints; ++j) {
+    EXPECT_GE(ik->configuration().s[j], Model::joint_limits[j].lower);
+    EXPECT_LE(ik->configuration().s[j], Model::joint_limits[j].upper);
+  }
+}
+
 }  // namespace
