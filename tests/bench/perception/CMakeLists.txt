@@ -1,5 +1,5 @@
 # Perception and stream benchmarks (programs, not tests; --json for machine-readable output):
-#   bench_ik           one dynamical-IK update, 29-DoF human with its 17 sensors (and the
+#   bench_ik           one dynamical-IK update, 29-DoF human with its 16 sensors (and the
 #                      reference humanSubject03 with 18)
 #   bench_dds_latency  publisher (ergolift-stream, another process) to the robot-side hand-off
 #                      on loopback, beside ddsperf ping-pong on the same machine

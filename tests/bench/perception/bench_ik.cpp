@@ -2,7 +2,7 @@
 // every sensor, one foot in contact, bounded damped least squares, integration), on a
 // synthetic recording at 100 Hz.
 //   bench_ik [--json] [Google Benchmark options]
-// Goal: <= 100 us for the 29-DoF human with its 17 sensors.
+// Goal: <= 100 us for the 29-DoF human with its 16 sensors.
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,7 +49,7 @@ void BM_IkUpdate(benchmark::State& state) {
 }
 
 BENCHMARK_TEMPLATE(BM_IkUpdate, ergolift::gen::paper::human::Model)
-    ->Name("ik_update/human29_17imu")->Unit(benchmark::kMicrosecond);
+    ->Name("ik_update/human29_16imu")->Unit(benchmark::kMicrosecond);
 BENCHMARK_TEMPLATE(BM_IkUpdate, ergolift::gen::perception_reference::human::Model)
     ->Name("ik_update/humanSubject03_31dof_18imu")->Unit(benchmark::kMicrosecond);
 
