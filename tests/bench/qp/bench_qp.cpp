@@ -5,10 +5,13 @@
 //   bench_qp [--ticks N] [--json] [benchmark options]
 //
 // Each benchmark runs N timed solves (default 10000: 20 sequences of 500 ticks) and reports,
-// per solve, the median, p99 and max time in microseconds, the mean and max iteration count
-// and the mean number of active inequality sides. --json is --benchmark_format=json.
+// per solve, the median, p99 and max wall time in microseconds (median_us, p99_us, max_us),
+// the same for the thread's CPU time (cpu_*: excludes time the thread was preempted, which
+// on a loaded non-RT machine dominates the max), the mean, p99 and max iteration count and
+// the mean number of active inequality sides. --json is --benchmark_format=json.
 
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -36,12 +39,28 @@ using Problem = ergolift::qp::Problem<kN, kNEq, kNIneq>;
 using Result = ergolift::qp::Result<kN, kNEq, kNIneq>;
 using ergolift::test::RandomQpSequence;
 
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Value at quantile q of sorted values.
+double quantile(const std::vector<double>& sorted, double q) {
+  const auto index = static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1) + 0.5);
+  return sorted[std::min(index, sorted.size() - 1)];
+}
+
 void solve_sequences(benchmark::State& state, bool warm) {
   auto solver = std::make_unique<Solver>();
   auto problem = std::make_unique<Problem>();
   auto result = std::make_unique<Result>();
   std::vector<double> times_us;
+  std::vector<double> cpu_us;
+  std::vector<double> iteration_counts;
   times_us.reserve(static_cast<std::size_t>(g_ticks));
+  cpu_us.reserve(static_cast<std::size_t>(g_ticks));
+  iteration_counts.reserve(static_cast<std::size_t>(g_ticks));
   long iterations = 0;
   int max_iterations = 0;
   long active = 0;
@@ -59,10 +78,13 @@ void solve_sequences(benchmark::State& state, bool warm) {
     ++tick;
     sequence->advance(kChangePerTick);
     sequence->get(*problem);
+    const double cpu_start = thread_cpu_seconds();
     const auto start = std::chrono::steady_clock::now();
     const ergolift::qp::QpStatus status =
         warm ? solver->solve(*problem, result->active_set, *result) : solver->solve(*problem, *result);
     const auto stop = std::chrono::steady_clock::now();
+    cpu_us.push_back((thread_cpu_seconds() - cpu_start) * 1e6);
+    iteration_counts.push_back(result->iterations);
     benchmark::DoNotOptimize(result->x.data());
     const double seconds = std::chrono::duration<double>(stop - start).count();
     state.SetIterationTime(seconds);
@@ -72,18 +94,19 @@ void solve_sequences(benchmark::State& state, bool warm) {
     active += result->active_set.size();
     failures += status != ergolift::qp::QpStatus::optimal;
   }
-  std::vector<double> sorted = times_us;
-  std::sort(sorted.begin(), sorted.end());
-  const auto at = [&](double q) {
-    const auto index = static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1) + 0.5);
-    return sorted[std::min(index, sorted.size() - 1)];
-  };
+  std::sort(times_us.begin(), times_us.end());
+  std::sort(cpu_us.begin(), cpu_us.end());
+  std::sort(iteration_counts.begin(), iteration_counts.end());
   const double count = static_cast<double>(times_us.size());
   state.counters["solves"] = count;
-  state.counters["median_us"] = at(0.5);
-  state.counters["p99_us"] = at(0.99);
-  state.counters["max_us"] = sorted.back();
-  state.counters["max_over_median"] = sorted.back() / at(0.5);
+  state.counters["median_us"] = quantile(times_us, 0.5);
+  state.counters["p99_us"] = quantile(times_us, 0.99);
+  state.counters["max_us"] = times_us.back();
+  state.counters["max_over_median"] = times_us.back() / quantile(times_us, 0.5);
+  state.counters["cpu_median_us"] = quantile(cpu_us, 0.5);
+  state.counters["cpu_p99_us"] = quantile(cpu_us, 0.99);
+  state.counters["cpu_max_us"] = cpu_us.back();
+  state.counters["iterations_p99"] = quantile(iteration_counts, 0.99);
   state.counters["iterations_mean"] = static_cast<double>(iterations) / count;
   state.counters["iterations_max"] = max_iterations;
   state.counters["active_mean"] = static_cast<double>(active) / count;
