@@ -8,8 +8,10 @@
 //     --loop-only  the publisher writes only the loop topic (no ROS 2 topics)
 //     --waitset    the reader takes samples on its own thread instead of Cyclone's listener
 //
-// Figures are medians and 99th percentiles over the run (ddsperf: medians of its per-second
-// percentiles). Compare only within one run: this machine is shared and noisy.
+// Figures: the stream's median, p99 and max over the whole run, and, to compare with ddsperf
+// (which reports percentiles per one-second window), the median over one-second windows of
+// each window's median and p99; the ratios use the latter. Compare only within one run: this
+// machine is shared and noisy.
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -125,26 +127,38 @@ int main(int argc, char** argv) {
   const double h50 = percentile(handoff_us, 0.5), h99 = percentile(handoff_us, 0.99),
                hmax = percentile(handoff_us, 1.0);
   const double d50 = percentile(rtt50, 0.5) / 2.0, d99 = percentile(rtt99, 0.5) / 2.0;
+  // The stream's figures the way ddsperf reports them: per one-second window, then the median.
+  std::vector<double> w50, w99;
+  const std::size_t window = std::max<std::size_t>(1, static_cast<std::size_t>(rate));
+  for (std::size_t i = 0; i + window <= handoff_us.size(); i += window) {
+    const std::vector<double> w(handoff_us.begin() + static_cast<long>(i), handoff_us.begin() + static_cast<long>(i + window));
+    w50.push_back(percentile(w, 0.5));
+    w99.push_back(percentile(w, 0.99));
+  }
+  const double s50 = percentile(w50, 0.5), s99 = percentile(w99, 0.5);
   if (json) {
     std::printf("{\n  \"config\": \"%s\",\n  \"ros_topics\": %s,\n  \"reader\": \"%s\",\n"
                 "  \"rate_hz\": %.1f,\n  \"payload_bytes\": %zu,\n"
                 "  \"handoff_latency_us\": {\"median\": %.2f, \"p99\": %.2f, \"max\": %.2f, \"samples\": %zu, "
                 "\"sent\": %d, \"out_of_order_or_gaps\": %llu},\n"
+                "  \"handoff_latency_per_second_us\": {\"median\": %.2f, \"p99\": %.2f, \"seconds\": %zu},\n"
                 "  \"ddsperf_one_way_us\": {\"median\": %.2f, \"p99\": %.2f, \"seconds\": %zu},\n"
                 "  \"ratio_median\": %.2f,\n  \"ratio_p99\": %.2f\n}\n",
                 config.c_str(), loop_only ? "false" : "true", waitset ? "waitset" : "listener", rate, payload, h50, h99, hmax, received, count,
-                static_cast<unsigned long long>(out_of_order), d50, d99, rtt50.size(),
-                d50 > 0 ? h50 / d50 : 0.0, d99 > 0 ? h99 / d99 : 0.0);
+                static_cast<unsigned long long>(out_of_order), s50, s99, w50.size(), d50, d99, rtt50.size(),
+                d50 > 0 ? s50 / d50 : 0.0, d99 > 0 ? s99 / d99 : 0.0);
   } else {
     std::printf("human-state stream, %d samples at %.0f Hz, %zu-byte payload, %s, reader %s, %s\n", count, rate,
                 payload, loop_only ? "loop topic only" : "loop and ROS 2 topics", waitset ? "waitset thread" : "listener",
                 config.c_str());
     std::printf("  publisher -> tick hand-off: median %.1f us, p99 %.1f us, max %.1f us (%zu received, %llu gaps)\n",
                 h50, h99, hmax, received, static_cast<unsigned long long>(out_of_order));
+    std::printf("  the same per one-second window (median of the windows): median %.1f us, p99 %.1f us (%zu windows)\n",
+                s50, s99, w50.size());
     if (with_ddsperf)
-      std::printf("  ddsperf ping-pong one-way (RTT/2): median %.1f us, p99 %.1f us (%zu one-second windows)\n"
-                  "  ratio stream/ddsperf: median %.2f, p99 %.2f (goal: <= 2)\n",
-                  d50, d99, rtt50.size(), d50 > 0 ? h50 / d50 : 0.0, d99 > 0 ? h99 / d99 : 0.0);
+      std::printf("  ddsperf ping-pong one-way (RTT/2), same statistic: median %.1f us, p99 %.1f us (%zu windows)\n"
+                  "  ratio stream/ddsperf (per-window medians): median %.2f, p99 %.2f (goal: <= 2)\n",
+                  d50, d99, rtt50.size(), d50 > 0 ? s50 / d50 : 0.0, d99 > 0 ? s99 / d99 : 0.0);
   }
   return 0;
 }
