@@ -1,0 +1,155 @@
+#pragma once
+// A sweep of box heights, each posture warm-started from the previous one, and the
+// references file that the controller's trajectory advancement reads (format: README.md).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ergolift/planner/posture_planner.hpp"
+
+namespace ergolift::planner {
+
+// Everything the references file holds for one height.
+struct Posture {
+  PostureResult result;
+  Eigen::Isometry3d X_IB_robot, X_IB_human, X_box;
+  std::vector<double> s_robot, s_human, tau_robot, tau_human;
+  std::vector<Eigen::Isometry3d> X_contact;       // each contact frame (hands and feet)
+  std::vector<Eigen::Matrix<double, 6, 1>> wrench;  // on the agent, [f; tau], inertial axes
+};
+
+template <class S>
+Posture decode(PosturePlanner<S>& planner, const PostureResult& r) {
+  Posture p;
+  p.result = r;
+  planner.check(r.x);  // evaluates at r.x
+  const auto& R = planner.robot();
+  const auto& H = planner.human();
+  p.X_IB_robot.setIdentity();
+  p.X_IB_robot.linear() = R.q.R_IB;
+  p.X_IB_robot.translation() = R.q.p_IB;
+  p.X_IB_human.setIdentity();
+  p.X_IB_human.linear() = H.q.R_IB;
+  p.X_IB_human.translation() = H.q.p_IB;
+  p.X_box = planner.box_pose();
+  for (int j = 0; j < S::Robot::n_joints; ++j) p.s_robot.push_back(R.q.s(j));
+  for (int j = 0; j < S::Human::n_joints; ++j) p.s_human.push_back(H.q.s(j));
+  const Eigen::VectorXd tR = planner.torques_robot(), tH = planner.torques_human();
+  p.tau_robot.assign(tR.data(), tR.data() + tR.size());
+  p.tau_human.assign(tH.data(), tH.data() + tH.size());
+  int kR = 0, kH = 0;
+  for (int i = 0; i < S::n_contacts; ++i) {
+    const bool robot = S::contacts[i].agent == control::Agent::robot;
+    p.X_contact.push_back(robot ? R.X_contact[kR++] : H.X_contact[kH++]);
+    p.wrench.push_back(planner.wrench(r.x, i));
+  }
+  return p;
+}
+
+// Solves every height in order; `progress` is called after each. Stops at the first
+// infeasible height (its result is the last element, with feasible = false).
+template <class S>
+std::vector<Posture> sweep(PosturePlanner<S>& planner, const std::vector<double>& heights,
+                           const std::function<void(int, const PostureResult&)>& progress = {}) {
+  std::vector<Posture> out;
+  Eigen::VectorXd warm;
+  for (std::size_t k = 0; k < heights.size(); ++k) {
+    const PostureResult r = planner.solve(heights[k], warm.size() ? &warm : nullptr);
+    out.push_back(decode(planner, r));
+    if (progress) progress(static_cast<int>(k), r);
+    if (!r.feasible) break;
+    warm = r.x;
+  }
+  return out;
+}
+
+namespace detail {
+
+inline std::string num(double v) {
+  std::ostringstream s;
+  s << std::setprecision(std::numeric_limits<double>::max_digits10) << v;
+  return s.str();
+}
+inline std::string vec3(const Eigen::Vector3d& v) {
+  return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
+}
+inline std::string pose(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.linear());
+  return "{position: " + vec3(X.translation()) + ", orientation: [" + num(q.w()) + ", " +
+         num(q.x()) + ", " + num(q.y()) + ", " + num(q.z()) + "]}";
+}
+template <std::size_t N>
+void named(std::ostream& o, const char* indent, const std::array<std::string_view, N>& names,
+           const std::vector<double>& v) {
+  for (std::size_t j = 0; j < N; ++j) o << indent << names[j] << ": " << num(v[j]) << "\n";
+}
+
+}  // namespace detail
+
+// Writes the references file atomically (a temporary file in the same folder, then renamed).
+// Throws codegen::InputError when the file cannot be written.
+template <class S>
+void write_references(const std::string& path, const std::string& scenario_path,
+                      const PlannerSettings& settings, const std::vector<Posture>& postures) {
+  using detail::num;
+  std::ostringstream o;
+  o << "# Reference postures of the coupled static optimisation (ergolift plan).\n"
+    << "# Format: host/planner/README.md. SI units, radians; poses in the inertial frame,\n"
+    << "# orientations as quaternions [w, x, y, z].\n";
+  o << "format: ergolift-references-1\n";
+  o << "scenario: " << S::name << "\n";
+  o << "scenario_file: \"" << scenario_path << "\"\n";
+  o << "torque_weights: {robot: " << num(settings.torque_weight_robot)
+    << ", human: " << num(settings.torque_weight_human) << "}\n";
+  o << "postures:\n";
+  for (const Posture& p : postures) {
+    const PostureResult& r = p.result;
+    o << "  - height: " << num(r.height) << "\n";
+    o << "    cost: " << num(r.cost) << "\n";
+    o << "    residual: " << num(r.residual.value) << "\n";
+    o << "    box: " << detail::pose(p.X_box) << "\n";
+    o << "    robot:\n      base: " << detail::pose(p.X_IB_robot) << "\n      joints:\n";
+    detail::named(o, "        ", S::Robot::joint_names, p.s_robot);
+    o << "      torques:\n";
+    detail::named(o, "        ", S::Robot::joint_names, p.tau_robot);
+    o << "    human:\n      base: " << detail::pose(p.X_IB_human) << "\n      joints:\n";
+    detail::named(o, "        ", S::Human::joint_names, p.s_human);
+    o << "      torques:\n";
+    detail::named(o, "        ", S::Human::joint_names, p.tau_human);
+    o << "    contacts:\n";
+    for (int i = 0; i < S::n_contacts; ++i) {
+      const auto& w = p.wrench[i];
+      o << "      " << S::contact_names[i] << ": {frame: " << detail::pose(p.X_contact[i])
+        << ", force: " << detail::vec3(w.head<3>()) << ", torque: " << detail::vec3(w.tail<3>())
+        << "}\n";
+    }
+  }
+  const std::filesystem::path target(path);
+  std::filesystem::path tmp = target;
+  tmp += ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw codegen::InputError(path + ": cannot write the references file");
+    f << o.str();
+    f.close();
+    if (!f) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw codegen::InputError(path + ": cannot write the references file");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, target, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw codegen::InputError(path + ": cannot write the references file (" + ec.message() + ")");
+  }
+}
+
+}  // namespace ergolift::planner

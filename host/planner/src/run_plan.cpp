@@ -1,0 +1,162 @@
+#include "ergolift/planner/run_plan.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "ergolift/gen/paper/scenario.hpp"
+#include "ergolift/planner/sweep.hpp"
+
+namespace ergolift::planner {
+namespace {
+
+using Kernels = gen::paper::Scenario;
+
+struct Options {
+  std::string scenario = ERGOLIFT_DEFAULT_SCENARIO;
+  std::string heights;
+  std::string out;
+  bool json = false;
+  double robot_standoff = PlannerSettings{}.robot_standoff;
+  double human_standoff = PlannerSettings{}.human_standoff;
+};
+
+double parse_number(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw codegen::InputError(option + ": '" + text + "' is not a finite number");
+  return v;
+}
+
+// FROM:TO:N (N heights, evenly spaced, both ends included) or a single height.
+std::vector<double> parse_heights(const std::string& text) {
+  const auto a = text.find(':');
+  if (a == std::string::npos) return {parse_number("--heights", text)};
+  const auto b = text.find(':', a + 1);
+  if (b == std::string::npos)
+    throw codegen::InputError("--heights: '" + text + "' is not FROM:TO:N");
+  const double from = parse_number("--heights", text.substr(0, a));
+  const double to = parse_number("--heights", text.substr(a + 1, b - a - 1));
+  const std::string n_text = text.substr(b + 1);
+  char* end = nullptr;
+  const long n = std::strtol(n_text.c_str(), &end, 10);
+  if (n_text.empty() || *end != '\0' || n < 1 || n > 1000)
+    throw codegen::InputError("--heights: N = '" + n_text + "' is not a count from 1 to 1000");
+  if (n == 1 && from != to)
+    throw codegen::InputError("--heights: '" + text + "': one height needs FROM = TO");
+  std::vector<double> h;
+  for (long k = 0; k < n; ++k) h.push_back(n == 1 ? from : from + (to - from) * k / (n - 1));
+  return h;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw codegen::InputError(arg + ": missing value");
+      return argv[++i];
+    };
+    if (arg == "--scenario") o.scenario = value();
+    else if (arg == "--heights") o.heights = value();
+    else if (arg == "--out" || arg == "-o") o.out = value();
+    else if (arg == "--json") o.json = true;
+    else if (arg == "--robot-standoff") o.robot_standoff = parse_number(arg, value());
+    else if (arg == "--human-standoff") o.human_standoff = parse_number(arg, value());
+    else throw codegen::InputError(arg + ": unknown option (usage: plan [--scenario FILE] "
+                                   "[--heights FROM:TO:N] --out FILE [--json])");
+  }
+  if (o.out.empty()) throw codegen::InputError("--out: missing (the references file to write)");
+  return o;
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+int run_plan(int argc, char** argv) {
+  Options o;
+  std::vector<double> heights;
+  codegen::Scenario scenario;
+  try {
+    o = parse(argc, argv);
+    scenario = codegen::load_scenario(o.scenario);
+    if (scenario.name != Kernels::name)
+      throw codegen::InputError(o.scenario + ": name: '" + scenario.name +
+                                "' where this program's kernels are for '" +
+                                std::string(Kernels::name) + "'");
+    if (o.heights.empty()) {
+      heights = scenario.parameters.at("reference_heights");
+      if (heights.empty())
+        throw codegen::InputError(o.scenario + ": parameters.reference_heights: empty");
+    } else {
+      heights = parse_heights(o.heights);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "ergolift plan: " << e.what() << "\n";
+    return 2;
+  }
+  std::ostream& log = o.json ? std::cerr : std::cout;
+  try {
+    PlannerSettings settings;
+    settings.robot_standoff = o.robot_standoff;
+    settings.human_standoff = o.human_standoff;
+    PosturePlanner<Kernels> planner(scenario, settings);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<Posture> postures =
+        sweep(planner, heights, [&](int k, const PostureResult& r) {
+          char line[512];
+          std::snprintf(line, sizeof line,
+                        "height %d/%zu %.4f m: %s (%s), cost %.6g, |tau_robot| %.4g N m, "
+                        "|tau_human| %.4g N m, residual %.2g %s, %.1f ms",
+                        k + 1, heights.size(), r.height, r.feasible ? "ok" : "INFEASIBLE",
+                        r.stage.c_str(), r.cost, r.torque_norm_robot, r.torque_norm_human,
+                        r.residual.value, r.residual.unit.empty() ? "" : r.residual.unit.c_str(),
+                        1e3 * r.seconds);
+          log << line << std::endl;
+        });
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const PostureResult& last = postures.back().result;
+    if (!last.feasible) {
+      std::cerr << "ergolift plan: " << o.scenario << ": " << last.message
+                << "; no references written\n";
+      return 1;
+    }
+    write_references<Kernels>(o.out, o.scenario, planner.settings(), postures);
+    if (o.json) {
+      std::cout << "{\"scenario\": " << json_string(std::string(Kernels::name))
+                << ", \"out\": " << json_string(o.out) << ", \"seconds\": " << total
+                << ", \"postures\": [";
+      for (std::size_t k = 0; k < postures.size(); ++k) {
+        const PostureResult& r = postures[k].result;
+        std::cout << (k ? ", " : "") << "{\"height\": " << r.height << ", \"stage\": "
+                  << json_string(r.stage) << ", \"cost\": " << r.cost
+                  << ", \"torque_norm_robot\": " << r.torque_norm_robot
+                  << ", \"torque_norm_human\": " << r.torque_norm_human
+                  << ", \"residual\": " << r.residual.value
+                  << ", \"residual_constraint\": " << json_string(r.residual.constraint)
+                  << ", \"evaluations\": " << r.evaluations << ", \"seconds\": " << r.seconds << "}";
+      }
+      std::cout << "]}\n";
+    } else {
+      log << "wrote " << postures.size() << " postures to " << o.out << " in " << total << " s\n";
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "ergolift plan: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace ergolift::planner

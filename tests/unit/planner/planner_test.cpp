@@ -1,0 +1,302 @@
+// Tests of the posture planner: exact gradients, constraints of every posture checked here
+// with the kernels (independently of the planner's and NLopt's verdicts), that the result
+// really lowers the person's torques, infeasible heights, and the `plan` command.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ergolift/control/contact_cone.hpp"
+#include "ergolift/gen/paper/scenario.hpp"
+#include "ergolift/gen/plan_reference/scenario.hpp"
+#include "ergolift/planner/run_plan.hpp"
+#include "ergolift/planner/sweep.hpp"
+
+namespace {
+
+using namespace ergolift;
+using planner::PlannerSettings;
+using planner::Posture;
+using planner::PosturePlanner;
+using Paper = gen::paper::Scenario;
+using Reference = gen::plan_reference::Scenario;
+
+const std::string kPaper = std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml";
+
+codegen::Scenario paper_scenario() { return codegen::load_scenario(kPaper); }
+
+// Worst violation of a posture's constraints, recomputed from the posture alone with the
+// kernels: feet flat at the layout's floor poses, hands at the handles, joint limits, static
+// equilibrium of both agents and the box, every wrench inside its cone, efforts.
+template <class S>
+double independent_residual(PosturePlanner<S>& planner, const codegen::Scenario& sc,
+                            const Posture& p, std::string* what = nullptr) {
+  double worst = 0.0;
+  auto consider = [&](double v, const std::string& name) {
+    if (v > worst) {
+      worst = v;
+      if (what) *what = name;
+    }
+  };
+  const Eigen::Vector3d g = sc.gravity;
+  rbd::Configuration<typename S::Object> qo;
+  qo.p_IB = p.X_box.translation();
+  qo.R_IB = p.X_box.linear();
+  rbd::Workspace<typename S::Object> wso;
+  rbd::forward_kinematics<typename S::Object>(qo, wso);
+  consider(std::abs(p.X_box.translation().z() - p.result.height), "box height");
+  consider((p.X_box.linear() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), "box orientation");
+
+  auto agent = [&]<class M>(M*, control::Agent who, const Eigen::Isometry3d& X_IB,
+                            const std::vector<double>& s, const std::vector<double>& tau) {
+    rbd::Configuration<M> q;
+    q.p_IB = X_IB.translation();
+    q.R_IB = X_IB.linear();
+    for (int j = 0; j < M::n_joints; ++j) {
+      q.s(j) = s[j];
+      consider(std::max({0.0, M::joint_limits[j].lower - s[j], s[j] - M::joint_limits[j].upper}),
+               "joint limit");
+      consider(std::abs(tau[j]) - M::joint_limits[j].effort, "effort");
+    }
+    consider((q.R_IB.transpose() * q.R_IB - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(),
+             "base orientation not a rotation");
+    rbd::Workspace<M> ws;
+    rbd::forward_kinematics<M>(q, ws);
+    rbd::Velocity<M> Q;
+    rbd::gravity_torques<M>(ws, Q);
+    for (int i = 0; i < S::n_contacts; ++i) {
+      const auto& t = S::contacts[i];
+      if (t.agent != who) continue;
+      const Eigen::Isometry3d X = rbd::frame_pose<M>(ws, t.frame);
+      rbd::FrameJacobian<M> J;
+      rbd::frame_jacobian<M>(ws, t.frame, J);
+      const Eigen::Matrix<double, 6, 1> w = p.wrench[i];
+      Q -= J.transpose() * w;
+      Eigen::Matrix3d R_IC;
+      if (t.kind == control::ContactKind::foot) {
+        const Eigen::Isometry3d target = planner.foot_target(i);
+        consider((X.translation() - target.translation()).cwiseAbs().maxCoeff(), "foot position");
+        consider(std::abs(X.translation().z()), "foot on the floor");
+        const Eigen::AngleAxisd err(X.linear() * target.linear().transpose());
+        consider(std::abs(err.angle()), "foot orientation");
+        consider(std::abs(X.linear().col(2).dot(Eigen::Vector3d::UnitZ()) - 1.0), "foot flat");
+        R_IC = X.linear();
+      } else {
+        const Eigen::Isometry3d H = rbd::frame_pose<typename S::Object>(wso, t.object_frame);
+        consider((X.translation() - H.translation()).cwiseAbs().maxCoeff(), "hand at the handle");
+        R_IC = H.linear() *
+               Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), -sc.contacts[i].normal)
+                   .toRotationMatrix();
+      }
+      const auto& c = sc.contacts[i];
+      control::ConeMatrix C;
+      control::ConeVector d;
+      control::contact_cone({c.friction, c.torsional_friction, c.min_normal_force, c.sole_x[0],
+                             c.sole_x[1], c.sole_y[0], c.sole_y[1]},
+                            C, d);
+      Eigen::Matrix<double, 6, 1> w_C;
+      w_C << R_IC.transpose() * w.head<3>(), R_IC.transpose() * w.tail<3>();
+      consider((C * w_C - d).maxCoeff(), "contact wrench cone");
+    }
+    consider(Q.template head<6>().cwiseAbs().maxCoeff(), "agent equilibrium");
+    for (int j = 0; j < M::n_joints; ++j) consider(std::abs(Q(6 + j) - tau[j]), "torque");
+  };
+  agent(static_cast<typename S::Robot*>(nullptr), control::Agent::robot, p.X_IB_robot, p.s_robot,
+        p.tau_robot);
+  agent(static_cast<typename S::Human*>(nullptr), control::Agent::human, p.X_IB_human, p.s_human,
+        p.tau_human);
+  // The box: gravity and the hands' reactions balance.
+  const Eigen::Vector3d c_box = rbd::center_of_mass<typename S::Object>(wso);
+  Eigen::Vector3d F = S::Object::total_mass * g, M = Eigen::Vector3d::Zero();
+  for (int i = 0; i < S::n_contacts; ++i) {
+    if (S::contacts[i].kind != control::ContactKind::grasp) continue;
+    const Eigen::Vector3d r =
+        rbd::frame_pose<typename S::Object>(wso, S::contacts[i].object_frame).translation() - c_box;
+    F -= p.wrench[i].head<3>();
+    M -= r.cross(p.wrench[i].head<3>()) + p.wrench[i].tail<3>();
+  }
+  consider(F.cwiseAbs().maxCoeff(), "box force balance");
+  consider(M.cwiseAbs().maxCoeff(), "box moment balance");
+  return worst;
+}
+
+// The analytic gradients against central differences at a random point.
+template <class S>
+void expect_exact_gradients(PosturePlanner<S>& planner, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  planner.set_height(0.5);
+  Eigen::VectorXd x = planner.nominal_start();
+  for (int k = 0; k < x.size(); ++k) x(k) += u(rng);
+  planner.evaluate_at(x);
+  const Eigen::VectorXd grad = planner.cost_gradient();
+  const Eigen::MatrixXd Jeq = planner.equality_jacobian();
+  const double h = 1e-6;
+  double worst_cost = 0.0, worst_eq = 0.0;
+  for (int k = 0; k < x.size(); ++k) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp(k) += h;
+    xm(k) -= h;
+    const double fp = planner.cost(xp);
+    const Eigen::VectorXd cp = planner.equality_values();
+    const double fm = planner.cost(xm);
+    const Eigen::VectorXd cm = planner.equality_values();
+    worst_cost = std::max(worst_cost, std::abs((fp - fm) / (2 * h) - grad(k)) / (1.0 + std::abs(grad(k))));
+    worst_eq = std::max(worst_eq, ((cp - cm) / (2 * h) - Jeq.col(k)).cwiseAbs().maxCoeff() /
+                                      (1.0 + Jeq.col(k).cwiseAbs().maxCoeff()));
+  }
+  EXPECT_LT(worst_cost, 1e-6);
+  EXPECT_LT(worst_eq, 1e-6);
+}
+
+TEST(PlannerGradients, PaperCostAndEqualitiesMatchCentralDifferences) {
+  PosturePlanner<Paper> planner(paper_scenario(), PlannerSettings{});
+  expect_exact_gradients(planner, 1);
+}
+
+// A short sweep on the paper scenario, shared by the tests below (solved once).
+struct PaperSweep {
+  codegen::Scenario scenario = paper_scenario();
+  PosturePlanner<Paper> planner{scenario, PlannerSettings{}};
+  std::vector<Posture> postures = planner::sweep(planner, {0.35, 0.55, 0.75});
+};
+PaperSweep& paper_sweep() {
+  static PaperSweep s;
+  return s;
+}
+
+TEST(PlannerPaper, EveryPostureSatisfiesItsConstraints) {
+  auto& s = paper_sweep();
+  ASSERT_EQ(s.postures.size(), 3u);
+  for (const Posture& p : s.postures) {
+    EXPECT_TRUE(p.result.feasible) << p.result.message;
+    s.planner.set_height(p.result.height);
+    std::string what;
+    EXPECT_LE(independent_residual(s.planner, s.scenario, p, &what), 1e-6)
+        << "height " << p.result.height << ": " << what;
+  }
+}
+
+TEST(PlannerPaper, OptimisesThePersonsTorques) {
+  auto& s = paper_sweep();
+  for (const Posture& p : s.postures) {
+    const double h = p.result.height;
+    // 1. A stoop built by hand: legs straight, hips and back bent, arms forward; made
+    //    feasible (feasibility stage only, no cost), it holds the same box.
+    Eigen::VectorXd x = p.result.x;
+    constexpr int ixH = PosturePlanner<Paper>::ixH;
+    using J = Paper::Human::Joint;
+    auto human = [&](J j) -> double& { return x(ixH + 6 + static_cast<int>(j)); };
+    for (int j = 0; j < Paper::Human::n_joints; ++j) x(ixH + 6 + j) = 0.0;
+    for (J j : {J::l_hip_pitch, J::r_hip_pitch}) human(j) = 0.9;
+    human(J::lumbar_pitch) = 0.5;
+    human(J::thorax_pitch) = 0.3;
+    for (J j : {J::l_shoulder_pitch, J::r_shoulder_pitch}) human(j) = 0.6;
+    const planner::PostureResult stoop = s.planner.feasible_point(h, x);
+    ASSERT_TRUE(stoop.feasible) << stoop.message;
+    EXPECT_LT(p.result.torque_norm_human, stoop.torque_norm_human) << "height " << h;
+    // 2. The person's torques weighted like the robot's (and the robot's ten times more):
+    //    the person carries more.
+    PlannerSettings swapped;
+    codegen::Scenario sc = s.scenario;
+    sc.parameters["planner_torque_weight_robot"] = {10.0};
+    sc.parameters["planner_torque_weight_human"] = {1.0};
+    PosturePlanner<Paper> other(sc, swapped);
+    const planner::PostureResult r = other.solve(h, &p.result.x);
+    ASSERT_TRUE(r.feasible) << r.message;
+    EXPECT_LT(p.result.torque_norm_human, r.torque_norm_human) << "height " << h;
+    // 3. The optimum is no worse than the feasible start it began from.
+    const planner::PostureResult start = s.planner.feasible_point(h, s.planner.nominal_start());
+    if (start.feasible) EXPECT_LE(p.result.cost, start.cost * (1 + 1e-9)) << "height " << h;
+  }
+}
+
+TEST(PlannerPaper, InfeasibleHeightFailsClearly) {
+  auto& s = paper_sweep();
+  const planner::PostureResult r = s.planner.solve(2.0, &s.postures.back().result.x);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_GT(r.residual.value, 1e-3);
+  EXPECT_NE(r.message.find("infeasible"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find(r.residual.constraint), std::string::npos) << r.message;
+}
+
+TEST(PlanCommand, WritesReferencesTheControllerReads) {
+  const auto dir = std::filesystem::temp_directory_path() / "ergolift_plan_test";
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "references.yaml").string();
+  std::filesystem::remove(out);
+  std::vector<std::string> args = {"plan", "--scenario", kPaper, "--heights", "0.45:0.65:2",
+                                   "--out", out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  ASSERT_EQ(planner::run_plan(static_cast<int>(argv.size()), argv.data()), 0);
+  const YAML::Node root = YAML::LoadFile(out);
+  ASSERT_EQ(root["postures"].size(), 2u);
+  for (const auto& p : root["postures"]) {
+    EXPECT_TRUE(p["height"].IsScalar());
+    EXPECT_EQ(p["robot"]["base"]["position"].size(), 3u);
+    EXPECT_EQ(p["robot"]["base"]["orientation"].size(), 4u);
+    for (auto name : Paper::Robot::joint_names)
+      EXPECT_TRUE(p["robot"]["joints"][std::string(name)].IsScalar()) << name;
+    for (auto name : Paper::Human::joint_names)
+      EXPECT_TRUE(p["human"]["joints"][std::string(name)].IsScalar()) << name;
+    for (auto name : Paper::contact_names) EXPECT_EQ(p["contacts"][std::string(name)]["force"].size(), 3u);
+  }
+  EXPECT_DOUBLE_EQ(root["postures"][0]["height"].as<double>(), 0.45);
+  EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
+}
+
+TEST(PlanCommand, InfeasibleHeightLeavesNoFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "ergolift_plan_test";
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "infeasible.yaml").string();
+  std::filesystem::remove(out);
+  std::vector<std::string> args = {"plan", "--scenario", kPaper, "--heights", "2.0", "--out", out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(planner::run_plan(static_cast<int>(argv.size()), argv.data()), 1);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("infeasible"), std::string::npos) << err;
+  EXPECT_NE(err.find("violated by"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
+}
+
+TEST(PlanCommand, BadArgumentsNameTheOption) {
+  for (std::vector<std::string> args :
+       {std::vector<std::string>{"plan", "--heights", "0.3:x:3", "--out", "/tmp/never.yaml"},
+        std::vector<std::string>{"plan", "--heights", "0.3:0.5:0", "--out", "/tmp/never.yaml"},
+        std::vector<std::string>{"plan", "--heights", "0.3:0.5:3"},
+        std::vector<std::string>{"plan", "--bogus"}}) {
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(planner::run_plan(static_cast<int>(argv.size()), argv.data()), 2);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find("--"), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  }
+  EXPECT_FALSE(std::filesystem::exists("/tmp/never.yaml"));
+}
+
+// The reference models: iCub 3 and the 48-DoF human with the authors' box.
+TEST(PlannerReference, GradientsAndPosturesSatisfyTheirConstraints) {
+  const codegen::Scenario sc = codegen::load_scenario(ERGOLIFT_PLAN_REFERENCE_SCENARIO);
+  PosturePlanner<Reference> planner(sc, PlannerSettings{});
+  expect_exact_gradients(planner, 2);
+  const std::vector<Posture> postures = planner::sweep(planner, {0.45, 0.65});
+  ASSERT_EQ(postures.size(), 2u);
+  for (const Posture& p : postures) {
+    ASSERT_TRUE(p.result.feasible) << p.result.message;
+    planner.set_height(p.result.height);
+    std::string what;
+    EXPECT_LE(independent_residual(planner, sc, p, &what), 1e-6)
+        << "height " << p.result.height << ": " << what;
+  }
+}
+
+}  // namespace
