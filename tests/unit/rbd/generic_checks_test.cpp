@@ -107,3 +107,14 @@ TEST(BranchedTree, JdotNuVanishesAtRest) {
   rbd::forward_kinematics(q, ws);
   for (int f = 0; f < T::n_frames; ++f) EXPECT_EQ(rbd::frame_jdot_nu(ws, rbd::Velocity<T>::Zero().eval(), f).norm(), 0.0);
 }
+
+TYPED_TEST(GenericChecks, FreeMotionConservesEnergy) {
+  std::mt19937 rng(10);
+  const auto q = check::random_configuration<TypeParam>(rng, 2.0);
+  const auto nu = check::random_velocity<TypeParam>(rng, 1.0);
+  // Halving the step divides the drift by about four (second-order integrator).
+  const double coarse = check::free_motion_energy_drift(q, nu, 0.2, 2e-3);
+  const double fine = check::free_motion_energy_drift(q, nu, 0.2, 1e-3);
+  EXPECT_LT(fine, 1e-4);
+  EXPECT_LT(fine, 0.4 * coarse + 1e-12);
+}

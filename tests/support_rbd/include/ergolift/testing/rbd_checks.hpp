@@ -365,4 +365,50 @@ double centroidal_momentum_error(const Configuration<Model>& q, const Velocity<M
   return std::max((h_A - ref).cwiseAbs().maxCoeff(), (h_G - ref).cwiseAbs().maxCoeff());
 }
 
+// Total energy (kinetic + potential) of the model at (q, nu).
+template <class Model>
+double total_energy(const Configuration<Model>& q, const Velocity<Model>& nu) {
+  Workspace<Model> ws;
+  rbd::forward_kinematics(q, ws);
+  rbd::MassMatrix<Model> M;
+  rbd::mass_matrix(ws, M);
+  const Eigen::Vector3d g = Eigen::Map<const Eigen::Vector3d>(Model::gravity.data());
+  double V = 0.0;
+  for (int b = 0; b < Model::n_bodies; ++b) V -= Model::mass[b] * g.dot(body_sample(ws, b).p_IC);
+  return 0.5 * nu.dot(M * nu) + V;
+}
+
+// Free motion under gravity (tau = 0, no contacts), M nu_dot = -h, integrated by the
+// explicit midpoint rule for `duration` seconds in steps of dt. Returns the largest change
+// of total energy along the way relative to the scale max(|T|, |V|, 1 J). The midpoint rule
+// is second order, so an exact M and h give a drift of order dt^2; an h that is not the bias
+// of this M (wrong Coriolis terms, wrong gravity) gives a drift of order one.
+template <class Model>
+double free_motion_energy_drift(const Configuration<Model>& q0, const Velocity<Model>& nu0, double duration,
+                                double dt) {
+  auto acceleration = [](const Configuration<Model>& q, const Velocity<Model>& nu) {
+    Workspace<Model> ws;
+    rbd::forward_kinematics(q, ws);
+    rbd::MassMatrix<Model> M;
+    Velocity<Model> h;
+    rbd::mass_matrix(ws, M);
+    rbd::bias_forces(ws, nu, h);
+    return Velocity<Model>(M.ldlt().solve(-h));
+  };
+  Configuration<Model> q = q0;
+  Velocity<Model> nu = nu0;
+  const double E0 = total_energy(q, nu);
+  const double scale = std::max({std::abs(E0), 0.5 * std::abs(nu.dot(nu)), 1.0});
+  double drift = 0.0;
+  const int steps = static_cast<int>(std::lround(duration / dt));
+  for (int i = 0; i < steps; ++i) {
+    const Velocity<Model> nu_mid = nu + 0.5 * dt * acceleration(q, nu);
+    const Configuration<Model> q_mid = integrate(q, nu, 0.5 * dt);
+    nu = nu + dt * acceleration(q_mid, nu_mid);
+    q = integrate(q, nu_mid, dt);
+    drift = std::max(drift, std::abs(total_energy(q, nu) - E0));
+  }
+  return drift / scale;
+}
+
 }  // namespace ergolift::testing
