@@ -28,7 +28,7 @@ inline void update_subtree_mass(Workspace<Model>& ws) noexcept {
       ws.h_B[b].setZero();
     } else {
       Eigen::Vector3d c = ws.p_BBb[b];
-      if constexpr (!is_zero(Model::p_BC[b])) c += ws.R_IB[b] * to_eigen(Model::p_BC[b]);
+      if constexpr (!is_zero(Model::p_BC[b])) c += times_constant<Model::p_BC[b]>(ws.R_IB[b]);
       ws.h_B[b] = m * c;
     }
     ws.h_B_subtree[b] = ws.h_B[b];

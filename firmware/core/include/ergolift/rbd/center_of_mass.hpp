@@ -28,7 +28,7 @@ template <class Model>
     constexpr double m = Model::mass[b];
     if constexpr (m != 0.0) {
       Eigen::Vector3d c = ws.p_BBb[b];
-      if constexpr (!detail::is_zero(Model::p_BC[b])) c += ws.R_IB[b] * detail::to_eigen(Model::p_BC[b]);
+      if constexpr (!detail::is_zero(Model::p_BC[b])) c += detail::times_constant<Model::p_BC[b]>(ws.R_IB[b]);
       h += m * c;
     }
   });

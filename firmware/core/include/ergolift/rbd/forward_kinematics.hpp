@@ -47,7 +47,7 @@ inline Eigen::Vector3d rotate_joint_axis(const Eigen::Matrix3d& R) noexcept {
     if constexpr (axis[k] > 0.0) return R.col(k);
     else return -R.col(k);
   } else {
-    return R * to_eigen(axis);
+    return times_constant<axis>(R);
   }
 }
 
@@ -71,9 +71,9 @@ template <class Model>
     // Orientation of the joint frame (body b at s = 0) and position of the body origin at s = 0.
     Eigen::Matrix3d R_IJ;
     if constexpr (detail::is_identity(Model::R_PB0[b])) R_IJ = ws.R_IB[p];
-    else R_IJ = ws.R_IB[p] * detail::to_eigen(Model::R_PB0[b]);
+    else R_IJ = detail::times_constant<Model::R_PB0[b]>(ws.R_IB[p]);
     Eigen::Vector3d p_IJ = ws.p_IB[p];
-    if constexpr (!detail::is_zero(Model::p_PB0[b])) p_IJ += ws.R_IB[p] * detail::to_eigen(Model::p_PB0[b]);
+    if constexpr (!detail::is_zero(Model::p_PB0[b])) p_IJ += detail::times_constant<Model::p_PB0[b]>(ws.R_IB[p]);
 
     // The joint axis is fixed in both the joint frame and body b.
     const Eigen::Vector3d a_I = detail::rotate_joint_axis<Model, b>(R_IJ);

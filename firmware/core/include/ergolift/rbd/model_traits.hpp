@@ -83,4 +83,29 @@ inline Eigen::Matrix3d to_eigen(const Sym3& I) noexcept {
   return M;
 }
 
+// R * v for a vector v known at compile time: zero entries are skipped and entries of +-1
+// cost no multiplication (offsets and axes from URDFs are often like that).
+template <Vec3 v>
+inline Eigen::Vector3d times_constant(const Eigen::Matrix3d& R) noexcept {
+  Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  static_for<0, 3>([&](auto index) {
+    constexpr int k = decltype(index)::value;
+    if constexpr (v[k] == 1.0) out += R.col(k);
+    else if constexpr (v[k] == -1.0) out -= R.col(k);
+    else if constexpr (v[k] != 0.0) out += v[k] * R.col(k);
+  });
+  return out;
+}
+
+// R * C for a row-major matrix C known at compile time, column by column as above.
+template <Mat3 C>
+inline Eigen::Matrix3d times_constant(const Eigen::Matrix3d& R) noexcept {
+  Eigen::Matrix3d out;
+  static_for<0, 3>([&](auto index) {
+    constexpr int j = decltype(index)::value;
+    out.col(j) = times_constant<Vec3{C[j], C[3 + j], C[6 + j]}>(R);
+  });
+  return out;
+}
+
 }  // namespace ergolift::rbd::detail
