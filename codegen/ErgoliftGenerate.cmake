@@ -1,4 +1,4 @@
-# ergolift_generate(NAME <name> SCENARIO <file> [AGENTS robot human object])
+# ergolift_generate(NAME <name> SCENARIO <file> [AGENTS robot human object] [CONTROLLER])
 #
 # Runs ergolift-codegen on a scenario at build time and defines the INTERFACE target
 # ergolift_gen_<name>, whose include folder holds
@@ -6,6 +6,9 @@
 #                                bias_forces,gravity_torques,center_of_mass,
 #                                centroidal_momentum}.hpp   for agent in robot, human, object
 #   ergolift/gen/<name>/scenario.hpp
+# With CONTROLLER, also ergolift/gen/<name>/controller.hpp and the STATIC library
+# ergolift_controller_<name>, which compiles the collaborative controller once for the
+# scenario; include controller.hpp and link that library instead of instantiating it.
 # The generator writes a depfile naming the scenario and every URDF it read, so editing
 # any of them regenerates; it rewrites only files whose content changed.
 set(ERGOLIFT_GENERATED_AGENTS robot human object)
@@ -13,7 +16,7 @@ set(ERGOLIFT_GENERATED_ALGORITHMS model forward_kinematics jacobians jdot_nu mas
     bias_forces gravity_torques center_of_mass centroidal_momentum)
 
 function(ergolift_generate)
-  cmake_parse_arguments(GEN "" "NAME;SCENARIO" "AGENTS" ${ARGN})
+  cmake_parse_arguments(GEN "CONTROLLER" "NAME;SCENARIO" "AGENTS" ${ARGN})
   if(NOT GEN_AGENTS)
     set(GEN_AGENTS ${ERGOLIFT_GENERATED_AGENTS})
   endif()
@@ -25,9 +28,14 @@ function(ergolift_generate)
       list(APPEND outputs ${out}/${agent}/${algo}.hpp)
     endforeach()
   endforeach()
+  set(controller_flag "")
+  if(GEN_CONTROLLER)
+    set(controller_flag --controller)
+    list(APPEND outputs ${out}/controller.hpp ${out}/controller.cpp)
+  endif()
   add_custom_command(
     OUTPUT ${outputs}
-    COMMAND ergolift-codegen ${GEN_SCENARIO} -o ${root} --name ${GEN_NAME}
+    COMMAND ergolift-codegen ${GEN_SCENARIO} -o ${root} --name ${GEN_NAME} ${controller_flag}
             --depfile ${root}/${GEN_NAME}.d
     DEPENDS ergolift-codegen ${GEN_SCENARIO}
     DEPFILE ${root}/${GEN_NAME}.d
@@ -38,4 +46,8 @@ function(ergolift_generate)
   add_dependencies(ergolift_gen_${GEN_NAME} ergolift_gen_${GEN_NAME}_files)
   target_include_directories(ergolift_gen_${GEN_NAME} INTERFACE ${root})
   target_link_libraries(ergolift_gen_${GEN_NAME} INTERFACE ergolift_core)
+  if(GEN_CONTROLLER)
+    add_library(ergolift_controller_${GEN_NAME} STATIC ${out}/controller.cpp)
+    target_link_libraries(ergolift_controller_${GEN_NAME} PUBLIC ergolift_gen_${GEN_NAME})
+  endif()
 endfunction()

@@ -1,4 +1,6 @@
 add_subdirectory(core)
+add_subdirectory(config)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/platform/CMakeLists.txt)
   add_subdirectory(platform)
 endif()
+add_subdirectory(rt)

@@ -2,4 +2,4 @@
 # they can be read and reviewed; a test regenerates them and compares byte for byte.
 
 # The default scenario's kernels, generated at build time.
-ergolift_generate(NAME paper SCENARIO ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/paper.yaml)
+ergolift_generate(NAME paper SCENARIO ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/paper.yaml CONTROLLER)

@@ -1,4 +1,4 @@
-// ergolift-codegen SCENARIO -o DIR [--name NAME] [--depfile FILE] [--summary]
+// ergolift-codegen SCENARIO -o DIR [--name NAME] [--controller] [--depfile FILE] [--summary]
 //
 // Reads a scenario and its URDFs, builds the model IR of every agent and writes the
 // fixed-size kernels under DIR/ergolift/gen/NAME/. Writes nothing when any input is
@@ -20,11 +20,13 @@ using namespace ergolift::codegen;
 namespace {
 
 constexpr const char* kUsage =
-    "usage: ergolift-codegen SCENARIO -o DIR [--name NAME] [--depfile FILE] [--summary]";
+    "usage: ergolift-codegen SCENARIO -o DIR [--name NAME] [--controller] [--depfile FILE] "
+    "[--summary]";
 
 struct Options {
   std::string scenario, out, name, depfile;
   bool summary = false;
+  bool controller = false;
 };
 
 bool parse(int argc, char** argv, Options& o) {
@@ -44,6 +46,8 @@ bool parse(int argc, char** argv, Options& o) {
       if (!value(o.name)) return false;
     } else if (a == "--depfile") {
       if (!value(o.depfile)) return false;
+    } else if (a == "--controller") {
+      o.controller = true;
     } else if (a == "--summary") {
       o.summary = true;
     } else if (a == "-h" || a == "--help") {
@@ -105,7 +109,8 @@ int main(int argc, char** argv) {
     const Scenario scenario = load_scenario(o.scenario);
     const std::string name = o.name.empty() ? scenario.name : identifier(o.name);
     const std::vector<ModelIR> models = build_scenario_ir(scenario);
-    const GeneratedFiles files = emit_scenario(scenario, models, name);
+    GeneratedFiles files = emit_scenario(scenario, models, name);
+    if (o.controller) files.merge(emit_controller(scenario, name));
     for (const auto& [relative, content] : files) write_atomically(fs::path(o.out) / relative, content);
     if (!o.depfile.empty()) {
       std::string deps = escape_make(

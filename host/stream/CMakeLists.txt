@@ -1,10 +1,7 @@
 # The human-state stream: estimate the person's state and publish it over Cyclone DDS.
 #   ergolift_stream   library: HumanStatePublisher, run_stream() (the `ergolift stream` subcommand)
 #   ergolift-stream   the subcommand as its own program
-# The DDS types come from shared/msg (added here if shared/ has not added it).
-if(NOT TARGET ergolift_msg_dds)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/shared/msg ${PROJECT_BINARY_DIR}/shared/msg)
-endif()
+# The DDS types come from shared/msg (target ergolift_msg_dds).
 
 add_library(ergolift_stream STATIC
   src/human_state_publisher.cpp

@@ -1,7 +1,4 @@
 # Robot side of the human-state stream: the DDS reader thread and the tick-side monitor.
-if(NOT TARGET ergolift_msg_dds)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/shared/msg ${PROJECT_BINARY_DIR}/shared/msg)
-endif()
 find_package(Threads REQUIRED)
 
 add_library(ergolift_platform_dds STATIC src/human_state_reader.cpp)

@@ -28,6 +28,10 @@ using GeneratedFiles = std::map<std::string, std::string>;
 GeneratedFiles emit_scenario(const Scenario& scenario, const std::vector<ModelIR>& models,
                              const std::string& name);
 
+// Emits ergolift/gen/<name>/controller.{hpp,cpp}: the controller instantiated once for the
+// scenario (its translation unit), and the header that every other unit includes.
+GeneratedFiles emit_controller(const Scenario& scenario, const std::string& name);
+
 // A C++ identifier for a URDF name (invalid characters become '_'; keywords get '_').
 std::string identifier(const std::string& name);
 

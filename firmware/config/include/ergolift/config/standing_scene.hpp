@@ -1,0 +1,208 @@
+#pragma once
+// A standing robot and a standing person facing each other across the object, with both
+// agents' hands on its handles as closely as their postures allow, and the controller's
+// parameters for that scene: the synthetic input of `ergolift-rt bench` and of the tests.
+// The postures come from a small search over shoulder and elbow flexion, so the same scene
+// serves the project's and the reference models.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/config/controller_config.hpp"
+#include "ergolift/control/controller.hpp"
+
+namespace ergolift::config {
+
+template <class Model>
+int joint_index(std::string_view name) {
+  for (int j = 0; j < Model::n_joints; ++j)
+    if (Model::joint_names[j] == name) return j;
+  return -1;
+}
+
+template <class Model>
+int frame_index(std::string_view name) {
+  for (int f = 0; f < Model::n_frames; ++f)
+    if (Model::frame_names[f] == name) return f;
+  return -1;
+}
+
+// The arm joints the search moves: shoulder flexion and elbow flexion, per side.
+struct ArmJoints {
+  std::array<std::string_view, 2> shoulder;
+  std::array<std::string_view, 2> elbow;
+};
+
+// Finds them by name: the left and right joints whose names hold "shoulder" and "pitch"
+// (or "roty"), and "elbow" (preferring "roty" where an elbow has two joints).
+template <class Model>
+ArmJoints find_arm_joints() {
+  ArmJoints arms{};
+  auto has = [](std::string_view n, std::string_view w) { return n.find(w) != std::string_view::npos; };
+  for (int side = 0; side < 2; ++side) {
+    auto on_side = [&](std::string_view n) {
+      return side == 0 ? (n.rfind("l_", 0) == 0 || has(n, "Left")) : (n.rfind("r_", 0) == 0 || has(n, "Right"));
+    };
+    for (const auto n : Model::joint_names) {
+      if (!on_side(n)) continue;
+      if (arms.shoulder[side].empty() && has(n, "houlder") && (has(n, "pitch") || has(n, "roty")))
+        arms.shoulder[side] = n;
+      if (has(n, "lbow") && (arms.elbow[side].empty() || has(n, "roty"))) arms.elbow[side] = n;
+    }
+  }
+  return arms;
+}
+
+template <class S>
+struct StandingScene {
+  using Sizes = control::CoupledSizes<S>;
+  using Robot = typename S::Robot;
+  using Human = typename S::Human;
+  using Object = typename S::Object;
+  control::ControllerInputs<S> inputs;
+  control::ControllerParameters<S> parameters;
+
+  // Places an agent with heading `yaw` so that its feet (the sole frames of its foot
+  // contacts) stand on z = 0 and the midpoint of its hand contacts is at (x, y) = target.
+  template <class Model>
+  static rbd::Configuration<Model> place(rbd::Configuration<Model> q, double yaw,
+                                         control::Agent agent, const Eigen::Vector2d& target) {
+    rbd::Workspace<Model> ws;
+    q.p_IB.setZero();
+    q.R_IB = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    rbd::forward_kinematics<Model>(q, ws);
+    double z_sole = 0.0;
+    Eigen::Vector3d hands = Eigen::Vector3d::Zero();
+    int n_feet = 0, n_hands = 0;
+    for (const auto& c : S::contacts) {
+      if (c.agent != agent) continue;
+      const Eigen::Vector3d p = rbd::frame_pose<Model>(ws, c.frame).translation();
+      if (c.kind == control::ContactKind::foot) {
+        z_sole += p.z();
+        ++n_feet;
+      } else {
+        hands += p;
+        ++n_hands;
+      }
+    }
+    hands /= n_hands;
+    q.p_IB = Eigen::Vector3d(target.x() - hands.x(), target.y() - hands.y(), -z_sole / n_feet);
+    return q;
+  }
+
+  // The arm posture (same shoulder and elbow angle on both sides) that brings the hands
+  // closest to `reach` ahead of the base at height `height` above the soles.
+  template <class Model>
+  static rbd::Configuration<Model> reach(const ArmJoints& arms, control::Agent agent, double ahead,
+                                         double height) {
+    rbd::Configuration<Model> best;
+    double best_cost = 1e9;
+    rbd::Workspace<Model> ws;
+    for (double a = -2.0; a <= 2.0; a += 0.05)
+      for (double e = -2.0; e <= 2.0; e += 0.1) {
+        rbd::Configuration<Model> q;
+        // Every joint at zero, or at the limit nearest to zero where zero is outside.
+        for (int j = 0; j < Model::n_joints; ++j)
+          q.s(j) = std::clamp(0.0, Model::joint_limits[j].lower, Model::joint_limits[j].upper);
+        for (int side = 0; side < 2; ++side) {
+          q.s(joint_index<Model>(arms.shoulder[side])) = a;
+          q.s(joint_index<Model>(arms.elbow[side])) = e;
+        }
+        bool within = true;
+        for (int j = 0; j < Model::n_joints; ++j)
+          within = within && q.s(j) >= Model::joint_limits[j].lower &&
+                   q.s(j) <= Model::joint_limits[j].upper;
+        if (!within) continue;
+        rbd::forward_kinematics<Model>(q, ws);
+        double z_sole = 0.0, cost = 0.0;
+        int n_feet = 0;
+        for (const auto& c : S::contacts)
+          if (c.agent == agent && c.kind == control::ContactKind::foot) {
+            z_sole += rbd::frame_pose<Model>(ws, c.frame).translation().z();
+            ++n_feet;
+          }
+        z_sole /= n_feet;
+        for (const auto& c : S::contacts)
+          if (c.agent == agent && c.kind == control::ContactKind::grasp) {
+            const Eigen::Vector3d p = rbd::frame_pose<Model>(ws, c.frame).translation();
+            cost += std::pow(p.x() - ahead, 2) + std::pow(p.z() - z_sole - height, 2);
+          }
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = q;
+        }
+      }
+    return best;
+  }
+
+  // The scene: robot on the −x side facing +x, the person on the +x side facing −x.
+  static StandingScene make(const codegen::Scenario& scenario, const ArmJoints& robot_arms,
+                           const ArmJoints& human_arms, double box_height) {
+    StandingScene scene;
+    auto& in = scene.inputs;
+    in.q_robot = reach<Robot>(robot_arms, control::Agent::robot, 0.25, box_height);
+    in.q_human = reach<Human>(human_arms, control::Agent::human, 0.35, box_height);
+    // The box sits at the robot's hands: its robot handles' midpoint there.
+    in.q_robot = place<Robot>(in.q_robot, 0.0, control::Agent::robot, {-0.3, 0.0});
+    rbd::Workspace<Robot> ws_r;
+    rbd::forward_kinematics<Robot>(in.q_robot, ws_r);
+    Eigen::Vector3d robot_hands = Eigen::Vector3d::Zero(), robot_handles = Eigen::Vector3d::Zero();
+    Eigen::Vector3d human_handles = Eigen::Vector3d::Zero();
+    int n = 0, m = 0;
+    for (const auto& c : S::contacts) {
+      if (c.kind != control::ContactKind::grasp) continue;
+      const Eigen::Map<const Eigen::Vector3d> p_BH(Object::p_BF[c.object_frame].data());
+      if (c.agent == control::Agent::robot) {
+        robot_hands += rbd::frame_pose<Robot>(ws_r, c.frame).translation();
+        robot_handles += p_BH;
+        ++n;
+      } else {
+        human_handles += p_BH;
+        ++m;
+      }
+    }
+    in.q_object.p_IB = robot_hands / n - robot_handles / n;
+    const Eigen::Vector3d human_target = in.q_object.p_IB + human_handles / m;
+    in.q_human = place<Human>(in.q_human, M_PI, control::Agent::human, human_target.head<2>());
+    in.nu_robot.setZero();
+    in.nu_human.setZero();
+    in.nu_object.setZero();
+    // The shoes measure the person's weight, shared by the feet.
+    int feet = 0;
+    for (const auto& c : S::contacts)
+      feet += c.agent == control::Agent::human && c.kind == control::ContactKind::foot;
+    int shoe = 0;
+    for (const auto& c : S::contacts)
+      if (c.agent == control::Agent::human && c.kind == control::ContactKind::foot)
+        in.shoe_wrenches(6 * shoe++ + 2) = Human::total_mass * 9.81 / feet;
+    std::vector<Eigen::VectorXd> postures{in.q_robot.s};
+    scene.parameters = controller_parameters<S>(scenario, postures);
+    scene.rest = in;
+    return scene;
+  }
+
+  static StandingScene make(const codegen::Scenario& scenario, double box_height = 0.55) {
+    return make(scenario, find_arm_joints<Robot>(), find_arm_joints<Human>(), box_height);
+  }
+
+  // The person sways, the box moves with them a little and the robot's joints wobble: the
+  // inputs at time t, so that every matrix of the tick changes from tick to tick.
+  void sway(double t, control::ControllerInputs<S>& in) const {
+    in = rest;
+    in.time = t;
+    in.q_human.s.array() += 0.02 * std::sin(2.0 * t);
+    in.nu_human.template tail<Human::n_joints>().setConstant(0.04 * std::cos(2.0 * t));
+    in.q_object.p_IB.z() += 0.01 * std::sin(2.0 * t);
+    in.q_robot.s.array() += 0.005 * std::sin(3.0 * t);
+  }
+
+  control::ControllerInputs<S> rest;  // the scene at rest
+};
+
+}  // namespace ergolift::config

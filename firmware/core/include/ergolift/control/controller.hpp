@@ -1,0 +1,484 @@
+#pragma once
+// The collaborative controller (paper, Sections III and IV): one tick advances the robot's
+// trajectory with the person's hands, sets up the force tasks and contact cones of the
+// coupled robot-person-object system, and solves one QP whose variable is the contact
+// wrench vector f and whose cost is the weighted torque norm of the task-space inverse
+// coupled dynamics plus the regularisation of the person's foot wrenches toward the
+// shoes' measurements. The robot's torques follow from f*.
+//
+// Lifecycle: configure() (checks and copies the parameters) → activate(inputs) (captures
+// the offsets the tasks hold constant) → tick(inputs, outputs) at every period →
+// deactivate(). tick() allocates nothing, throws nothing, does no I/O, takes no lock.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include <Eigen/Core>
+
+#include "ergolift/control/agent_dynamics.hpp"
+#include "ergolift/control/contact_cone.hpp"
+#include "ergolift/control/coupled_sizes.hpp"
+#include "ergolift/control/inverse_dynamics.hpp"
+#include "ergolift/control/io.hpp"
+#include "ergolift/control/parameters.hpp"
+#include "ergolift/control/trajectory_advancement.hpp"
+#include "ergolift/qp/dense_qp_solver.hpp"
+#include "ergolift/rbd/algorithms.hpp"
+#include "ergolift/spatial/skew.hpp"
+
+namespace ergolift::control {
+
+// A monotonic clock in nanoseconds, supplied by the platform (the core makes no OS call).
+using ClockFunction = std::uint64_t (*)() noexcept;
+
+template <class S>
+class CollaborativeController {
+ public:
+  using Sizes = CoupledSizes<S>;
+  using Robot = typename Sizes::Robot;
+  using Human = typename Sizes::Human;
+  using Object = typename Sizes::Object;
+  static constexpr int nc = Sizes::n_contacts;
+  static constexpr int nf = Sizes::n_wrench;
+  static constexpr int ncR = Sizes::n_contacts_robot;
+  static constexpr int ncH = Sizes::n_contacts_human;
+  static constexpr int njR = Sizes::nj_robot;
+  static constexpr int njH = Sizes::nj_human;
+  using Inputs = ControllerInputs<S>;
+  using Outputs = ControllerOutputs<S>;
+  using Parameters = ControllerParameters<S>;
+  using Solver = qp::DenseQpSolver<nf, Sizes::n_equalities, Sizes::n_inequalities>;
+  using RobotJoints = Eigen::Matrix<double, njR, 1>;
+
+  ControllerStatus configure(const Parameters& p, ClockFunction clock = nullptr) noexcept;
+
+  // Captures what the tasks keep constant: the offsets between the robot's and the
+  // person's hands, the object's offset from the person's hands and its orientation, and
+  // the foot that anchors the reference postures. psi starts at `psi0`.
+  ControllerStatus activate(const Inputs& in, double psi0 = 0.0) noexcept;
+
+  void deactivate() noexcept { active_ = false; }
+  bool active() const noexcept { return active_; }
+  const Parameters& parameters() const noexcept { return p_; }
+  Solver& solver() noexcept { return solver_; }
+
+  TickStatus tick(const Inputs& in, Outputs& out) noexcept;
+
+  // The QP of the last tick (for dumps and tests).
+  const typename Solver::ProblemType& problem() const noexcept { return problem_; }
+  const typename Solver::ResultType& result() const noexcept { return result_; }
+  // τ = T f + t of the last tick, per agent.
+  const AgentTorqueMap<Robot, ncR, nc>& robot_torque_map() const noexcept { return torque_robot_; }
+  const AgentTorqueMap<Human, ncH, nc>& human_torque_map() const noexcept { return torque_human_; }
+  const AgentDynamics<Robot, ncR>& robot_dynamics() const noexcept { return robot_; }
+  const AgentDynamics<Human, ncH>& human_dynamics() const noexcept { return human_; }
+  const ObjectDynamics<Object, nc>& object_dynamics() const noexcept { return obj_; }
+
+ private:
+  std::uint64_t now() const noexcept { return clock_ ? clock_() : 0; }
+
+  TickStatus fail(Outputs& out, TickStatus status) noexcept {
+    warm_ = false;
+    ++failed_ticks_;
+    out.tau_robot = failed_ticks_ <= p_.qp_failure_hold_ticks ? last_tau_ : RobotJoints::Zero();
+    out.failed_ticks = failed_ticks_;
+    return out.status = status;
+  }
+
+  static bool valid(const Parameters& p) noexcept {
+    bool ok = p.period > 0.0 && p.n_postures >= 1 && p.n_postures <= kMaxPostures &&
+              p.torque_weight_robot >= 0.0 && p.torque_weight_human >= 0.0 &&
+              p.human_foot_wrench_weight >= 0.0 && p.wrench_regularization > 0.0 &&
+              p.pinv_damping > 0.0 && p.qp_failure_hold_ticks >= 0;
+    for (const auto& c : p.cones)
+      ok = ok && c.friction > 0.0 && c.torsional_friction >= 0.0 && c.min_normal_force >= 0.0 &&
+           c.x_min < c.x_max && c.y_min < c.y_max;
+    for (const auto& pair : p.hand_pairs)
+      ok = ok && ((pair[0] < 0 && pair[1] < 0) ||
+                  (pair[0] >= 0 && pair[0] < nc && pair[1] >= 0 && pair[1] < nc &&
+                   S::contacts[pair[0]].agent == Agent::robot &&
+                   S::contacts[pair[1]].agent == Agent::human));
+    return ok && p.hand_pairs[0][0] >= 0;
+  }
+
+  static bool finite(const Inputs& in) noexcept {
+    return in.q_robot.p_IB.allFinite() && in.q_robot.R_IB.allFinite() &&
+           in.q_robot.s.allFinite() && in.nu_robot.allFinite() && in.q_human.p_IB.allFinite() &&
+           in.q_human.R_IB.allFinite() && in.q_human.s.allFinite() && in.nu_human.allFinite() &&
+           in.shoe_wrenches.allFinite() && in.human_momentum_rate.allFinite() &&
+           in.q_object.p_IB.allFinite() && in.q_object.R_IB.allFinite() &&
+           in.nu_object.allFinite();
+  }
+
+  bool update_dynamics(const Inputs& in) noexcept;
+
+  // The position of contact i's frame (robot or human).
+  Eigen::Vector3d contact_position(int i) const noexcept {
+    const auto& c = S::contacts[i];
+    return c.agent == Agent::robot ? robot_.X_IC[local_index(i)].translation()
+                                   : human_.X_IC[local_index(i)].translation();
+  }
+  static constexpr int local_index(int i) noexcept {
+    int k = 0;
+    for (int j = 0; j < i; ++j) k += S::contacts[j].agent == S::contacts[i].agent ? 1 : 0;
+    return k;
+  }
+
+  Eigen::Vector3d human_hands_midpoint() const noexcept {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (int k = 0; k < ncH; ++k)
+      if (is_grasp_[Sizes::human_contacts[k]]) {
+        sum += human_.X_IC[k].translation();
+        ++n;
+      }
+    return n > 0 ? Eigen::Vector3d(sum / n) : Eigen::Vector3d(human_.ws.p_IB[0]);
+  }
+
+  Eigen::Vector3d human_hands_velocity() const noexcept {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (int k = 0; k < ncH; ++k)
+      if (is_grasp_[Sizes::human_contacts[k]]) {
+        sum += human_.J.template block<3, Human::nv>(6 * k, 0) * nu_human_;
+        ++n;
+      }
+    return n > 0 ? Eigen::Vector3d(sum / n) : Eigen::Vector3d::Zero();
+  }
+
+  // The robot's CoM at joint positions s with the anchor foot at its captured pose
+  // (Assumption 1 of the paper: one foot keeps its pose across the references).
+  Eigen::Vector3d desired_com(const RobotJoints& s) noexcept;
+
+  // Trajectory advancement: psi follows the person's hands with the robot's hands.
+  void advance(Outputs& out) noexcept;
+
+  // Cost: Σ_a w_a ‖T_a f + t_a‖² + w_f ‖f_feet,H − f̂‖² + ε ‖f‖².
+  void assemble_cost(const Inputs& in) noexcept;
+
+  // Force tasks A f = b*: rows 0-5 the robot's momentum, 6-11 the person's, 12-17 the object.
+  void assemble_tasks(const Inputs& in, Outputs& out) noexcept;
+
+  // One cone per contact, rotated into the inertial frame: for a foot the sole frame; for
+  // a grasp the handle frame turned so that z points out of the object into the hand.
+  void assemble_cones() noexcept;
+
+  // cX^p = [I 0; S(p − c) I]: a wrench at p seen at c.
+  static Eigen::Matrix<double, 6, 6> transport(const Eigen::Vector3d& p,
+                                               const Eigen::Vector3d& c) noexcept {
+    Eigen::Matrix<double, 6, 6> X = Eigen::Matrix<double, 6, 6>::Identity();
+    X.template bottomLeftCorner<3, 3>() = spatial::skew(p - c);
+    return X;
+  }
+
+  static constexpr int first_robot_foot() noexcept {
+    for (int k = 0; k < ncR; ++k)
+      if (S::contacts[Sizes::robot_contacts[k]].kind == ContactKind::foot) return k;
+    return 0;
+  }
+
+  Parameters p_{};
+  ClockFunction clock_ = nullptr;
+  bool configured_ = false;
+  bool active_ = false;
+  bool warm_ = false;
+  int failed_ticks_ = 0;
+  static constexpr int anchor_k_ = first_robot_foot();
+
+  std::array<ConeMatrix, nc> cone_C_{};
+  std::array<ConeVector, nc> cone_d_{};
+  std::array<bool, nc> is_grasp_{};
+  std::array<int, nc> handle_frame_{};
+  std::array<int, ncR> robot_frames_{};
+  std::array<int, ncH> human_frames_{};
+
+  AgentDynamics<Robot, ncR> robot_;
+  AgentDynamics<Human, ncH> human_;
+  ObjectDynamics<Object, nc> obj_;
+  ObjectAcceleration<Object, nc> obj_acc_;
+  AgentTorqueMap<Robot, ncR, nc> torque_robot_;
+  AgentTorqueMap<Human, ncH, nc> torque_human_;
+  rbd::Workspace<Robot> ws_reference_;
+  TrajectoryAdvancement<njR, kMaxPostures, 6> advancement_;
+
+  rbd::Velocity<Robot> nu_robot_;
+  rbd::Velocity<Human> nu_human_;
+  RobotJoints s_robot_, s_des_, s_dot_des_;
+  Eigen::Matrix<double, njR, 1> tau0_robot_;
+  Eigen::Matrix<double, njH, 1> tau0_human_;
+  RobotJoints last_tau_ = RobotJoints::Zero();
+
+  std::array<Eigen::Vector3d, 2> hand_offset_{};
+  Eigen::Vector3d p_object_offset_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_object_des_ = Eigen::Matrix3d::Identity();
+  Eigen::Isometry3d X_I_anchor_ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d p_com_des_prev_ = Eigen::Vector3d::Zero();
+
+  typename Solver::ProblemType problem_;
+  typename Solver::ResultType result_;
+  Solver solver_;
+};
+
+// The member functions are defined outside the class so that they are not implicitly
+// inline: a translation unit that sees `extern template` (ergolift/gen/<name>/controller.hpp)
+// does not instantiate them again.
+
+template <class S>
+ControllerStatus CollaborativeController<S>::configure(const Parameters& p, ClockFunction clock) noexcept {
+  configured_ = false;
+  active_ = false;
+  if (!valid(p)) return ControllerStatus::bad_parameters;
+  p_ = p;
+  clock_ = clock;
+  if (!advancement_.configure(p.postures, p.n_postures, p.advancement_gain,
+                              p.advancement_max_step))
+    return ControllerStatus::bad_parameters;
+  for (int i = 0; i < nc; ++i) {
+    contact_cone(p.cones[i], cone_C_[i], cone_d_[i]);
+    const auto& c = S::contacts[i];
+    is_grasp_[i] = c.kind == ContactKind::grasp;
+    handle_frame_[i] = is_grasp_[i] ? c.object_frame : -1;
+  }
+  for (int k = 0; k < ncR; ++k) robot_frames_[k] = S::contacts[Sizes::robot_contacts[k]].frame;
+  for (int k = 0; k < ncH; ++k) human_frames_[k] = S::contacts[Sizes::human_contacts[k]].frame;
+  configured_ = true;
+  return ControllerStatus::ok;
+}
+
+template <class S>
+ControllerStatus CollaborativeController<S>::activate(const Inputs& in, double psi0) noexcept {
+  if (!configured_) return ControllerStatus::not_configured;
+  if (!finite(in) || !update_dynamics(in)) return ControllerStatus::invalid_state;
+  advancement_.reset(psi0);
+  for (int h = 0; h < 2; ++h) {
+    const auto [r, m] = p_.hand_pairs[h];
+    if (r < 0) continue;
+    hand_offset_[h] = contact_position(r) - contact_position(m);
+  }
+  p_object_offset_ = obj_.ws.p_IB[0] - human_hands_midpoint();
+  R_object_des_ = in.q_object.R_IB;
+  // The anchor foot: the robot's first foot contact keeps its pose in the references.
+  X_I_anchor_ = robot_.X_IC[anchor_k_];
+  p_com_des_prev_ = desired_com(advancement_.desired(advancement_.psi()));
+  last_tau_.setZero();
+  failed_ticks_ = 0;
+  warm_ = false;
+  active_ = true;
+  return ControllerStatus::ok;
+}
+
+template <class S>
+TickStatus CollaborativeController<S>::tick(const Inputs& in, Outputs& out) noexcept {
+  const std::uint64_t t0 = now();
+  if (!active_) return out.status = TickStatus::not_active;
+  if (!finite(in) || !update_dynamics(in)) return fail(out, TickStatus::invalid_input);
+  const std::uint64_t t1 = now();
+
+  advance(out);
+  assemble_cost(in);
+  assemble_tasks(in, out);
+  assemble_cones();
+  const std::uint64_t t2 = now();
+
+  const qp::QpStatus status =
+      warm_ ? solver_.solve(problem_, result_.active_set, result_) : solver_.solve(problem_, result_);
+  const std::uint64_t t3 = now();
+  out.qp_status = status;
+  out.qp_iterations = result_.iterations;
+  out.qp_objective = result_.objective;
+  if (status == qp::QpStatus::optimal) {
+    warm_ = true;
+    failed_ticks_ = 0;
+    out.wrenches = result_.x;
+    out.tau_robot.noalias() = torque_robot_.T * result_.x;
+    out.tau_robot += torque_robot_.t;
+    out.tau_human.noalias() = torque_human_.T * result_.x;
+    out.tau_human += torque_human_.t;
+    last_tau_ = out.tau_robot;
+    out.status = TickStatus::ok;
+  } else {
+    warm_ = false;
+    ++failed_ticks_;
+    if (failed_ticks_ <= p_.qp_failure_hold_ticks) {
+      out.tau_robot = last_tau_;
+      out.status = TickStatus::qp_failed_holding;
+    } else {
+      out.tau_robot.setZero();
+      out.status = TickStatus::qp_failed;
+    }
+  }
+  out.failed_ticks = failed_ticks_;
+  out.timings.dynamics_ns = t1 - t0;
+  out.timings.assembly_ns = t2 - t1;
+  out.timings.qp_ns = t3 - t2;
+  out.timings.total_ns = now() - t0;
+  return out.status;
+}
+
+template <class S>
+bool CollaborativeController<S>::update_dynamics(const Inputs& in) noexcept {
+  nu_robot_ = in.nu_robot;
+  nu_human_ = in.nu_human;
+  s_robot_ = in.q_robot.s;
+  return robot_.update(in.q_robot, in.nu_robot, robot_frames_) &&
+         human_.update(in.q_human, in.nu_human, human_frames_) &&
+         obj_.update(in.q_object, in.nu_object, handle_frame_);
+}
+
+template <class S>
+Eigen::Vector3d CollaborativeController<S>::desired_com(const RobotJoints& s) noexcept {
+  rbd::Configuration<Robot> q;
+  q.s = s;
+  rbd::forward_kinematics<Robot>(q, ws_reference_);
+  const Eigen::Isometry3d X_B_anchor =
+      rbd::frame_pose<Robot>(ws_reference_, robot_frames_[anchor_k_]);
+  const Eigen::Isometry3d X_IB = X_I_anchor_ * X_B_anchor.inverse();
+  return X_IB * rbd::center_of_mass<Robot>(ws_reference_);
+}
+
+template <class S>
+void CollaborativeController<S>::advance(Outputs& out) noexcept {
+  Eigen::Matrix<double, 6, njR> J_s = Eigen::Matrix<double, 6, njR>::Zero();
+  Eigen::Matrix<double, 6, 1> p = Eigen::Matrix<double, 6, 1>::Zero(), p_des = p, p_dot_des = p;
+  for (int h = 0; h < 2; ++h) {
+    const auto [r, m] = p_.hand_pairs[h];
+    if (r < 0) continue;
+    const int kr = local_index(r), km = local_index(m);
+    J_s.template middleRows<3>(3 * h) =
+        robot_.J.template block<3, njR>(6 * kr, Robot::nv - njR);
+    p.template segment<3>(3 * h) = robot_.X_IC[kr].translation();
+    p_des.template segment<3>(3 * h) = human_.X_IC[km].translation() + hand_offset_[h];
+    p_dot_des.template segment<3>(3 * h) =
+        human_.J.template block<3, Human::nv>(6 * km, 0) * nu_human_;
+  }
+  advancement_.step(J_s, p, p_des, p_dot_des, p_.period);
+  s_des_ = advancement_.desired(advancement_.psi());
+  s_dot_des_ = advancement_.desired_rate();
+  out.psi = advancement_.psi();
+  out.psi_dot = advancement_.psi_dot();
+  out.s_des = s_des_;
+}
+
+template <class S>
+void CollaborativeController<S>::assemble_cost(const Inputs& in) noexcept {
+  obj_acc_.update(obj_, is_grasp_);
+  const RobotJoints post = p_.postural_kp * (s_robot_ - s_des_) +
+                           p_.postural_kd * (nu_robot_.template tail<njR>() - s_dot_des_);
+  tau0_robot_ = robot_.h.template tail<njR>() - post;
+  tau0_human_ = human_.h.template tail<njH>();  // gravity compensation model
+  torque_robot_.update(robot_, Sizes::robot_contacts, obj_.J_handle, obj_.Jdot_nu_handle,
+                       obj_acc_.P, obj_acc_.p, tau0_robot_, p_.pinv_damping);
+  torque_human_.update(human_, Sizes::human_contacts, obj_.J_handle, obj_.Jdot_nu_handle,
+                       obj_acc_.P, obj_acc_.p, tau0_human_, p_.pinv_damping);
+
+  auto& H = problem_.H;
+  auto& g = problem_.g;
+  H.noalias() = p_.torque_weight_robot * torque_robot_.T.transpose() * torque_robot_.T;
+  H.noalias() += p_.torque_weight_human * torque_human_.T.transpose() * torque_human_.T;
+  g.noalias() = p_.torque_weight_robot * torque_robot_.T.transpose() * torque_robot_.t;
+  g.noalias() += p_.torque_weight_human * torque_human_.T.transpose() * torque_human_.t;
+  int shoe = 0;
+  for (int k = 0; k < ncH; ++k) {
+    const int i = Sizes::human_contacts[k];
+    if (is_grasp_[i]) continue;
+    H.template block<6, 6>(6 * i, 6 * i).diagonal().array() += p_.human_foot_wrench_weight;
+    g.template segment<6>(6 * i) -=
+        p_.human_foot_wrench_weight * in.shoe_wrenches.template segment<6>(6 * shoe);
+    ++shoe;
+  }
+  H.diagonal().array() += p_.wrench_regularization;
+}
+
+template <class S>
+void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) noexcept {
+  auto& A = problem_.A_eq;
+  auto& b = problem_.b_eq;
+  A.setZero();
+  const Eigen::Vector3d g = Eigen::Map<const Eigen::Vector3d>(Robot::gravity.data());
+
+  // Robot: L̇* = L̇_des − K_d (L − L_des), L_des from the posture reference.
+  const Eigen::Vector3d p_G = rbd::center_of_mass<Robot>(robot_.ws);
+  const Vector6d L = rbd::centroidal_momentum<Robot>(robot_.ws, nu_robot_);
+  const Eigen::Vector3d p_G_des = desired_com(s_des_);
+  const Eigen::Vector3d v_G_des = (p_G_des - p_com_des_prev_) / p_.period;
+  p_com_des_prev_ = p_G_des;
+  Vector6d L_des = Vector6d::Zero();
+  L_des.template head<3>() =
+      Robot::total_mass * (v_G_des + p_.robot_com_gain.cwiseProduct(p_G_des - p_G));
+  const Vector6d Ldot_star = -p_.robot_momentum_gain.cwiseProduct(L - L_des);
+  for (int k = 0; k < ncR; ++k) {
+    const int i = Sizes::robot_contacts[k];
+    A.template block<6, 6>(0, 6 * i) = transport(robot_.X_IC[k].translation(), p_G);
+  }
+  b.template segment<6>(0) = Ldot_star;
+  b.template segment<3>(0) -= Robot::total_mass * g;
+  out.p_com_des = p_G_des;
+  out.robot_momentum_error = L - L_des;
+
+  // Person: the measured momentum rate replaces the desired one, no feedback.
+  const Eigen::Vector3d p_GH = rbd::center_of_mass<Human>(human_.ws);
+  for (int k = 0; k < ncH; ++k) {
+    const int i = Sizes::human_contacts[k];
+    A.template block<6, 6>(6, 6 * i) = transport(human_.X_IC[k].translation(), p_GH);
+  }
+  b.template segment<6>(6) = in.human_momentum_rate;
+  b.template segment<3>(6) -= Human::total_mass * g;
+
+  // Object: PD toward the pose the person's hands carry it to, orientation held.
+  const Eigen::Vector3d p_o = obj_.ws.p_IB[0];
+  const Eigen::Matrix3d& R_o = in.q_object.R_IB;
+  const Eigen::Vector3d v_o = in.nu_object.template head<3>();
+  const Eigen::Vector3d w_o = in.nu_object.template tail<3>();
+  const Eigen::Vector3d p_des = human_hands_midpoint() + p_object_offset_;
+  const Eigen::Vector3d v_des = human_hands_velocity();
+  const Eigen::Vector3d e_p = p_o - p_des;
+  const Eigen::Vector3d e_R = spatial::vee(R_o * R_object_des_.transpose());
+  Vector6d a_star;
+  a_star.template head<3>() = -p_.object_kd.template head<3>().cwiseProduct(v_o - v_des) -
+                              p_.object_kp.template head<3>().cwiseProduct(e_p);
+  a_star.template tail<3>() = -p_.object_kd.template tail<3>().cwiseProduct(w_o) -
+                              p_.object_kp.template tail<3>().cwiseProduct(e_R);
+  out.p_object_des = p_des;
+  out.object_position_error = e_p;
+  out.object_orientation_error = e_R;
+  // Newton–Euler about the object's CoM: the hands apply −f_i at the handles.
+  const Eigen::Vector3d& p_Go = obj_.p_IG;
+  const Eigen::Matrix3d R_IB = obj_.ws.R_IB[0];
+  const Eigen::Map<const Eigen::Matrix<double, 6, 1>> I6(Object::I_C[0].data());
+  Eigen::Matrix3d I_C;
+  I_C << I6(0), I6(3), I6(4), I6(3), I6(1), I6(5), I6(4), I6(5), I6(2);
+  const Eigen::Matrix3d I_world = R_IB * I_C * R_IB.transpose();
+  // Classical acceleration of the CoM from the origin's desired acceleration.
+  const Eigen::Vector3d r = p_Go - p_o;
+  const Eigen::Vector3d a_G = a_star.template head<3>() +
+                              a_star.template tail<3>().cross(r) + w_o.cross(w_o.cross(r));
+  for (int i = 0; i < nc; ++i)
+    if (is_grasp_[i]) A.template block<6, 6>(12, 6 * i) = -transport(obj_.X_IH[i].translation(), p_Go);
+  b.template segment<3>(12) = Object::total_mass * (a_G - g);
+  b.template segment<3>(15) = I_world * a_star.template tail<3>() + w_o.cross(I_world * w_o);
+}
+
+template <class S>
+void CollaborativeController<S>::assemble_cones() noexcept {
+  auto& A = problem_.A;
+  A.setZero();
+  problem_.l.setConstant(-std::numeric_limits<double>::infinity());
+  problem_.lx.setConstant(-std::numeric_limits<double>::infinity());
+  problem_.ux.setConstant(std::numeric_limits<double>::infinity());
+  for (int i = 0; i < nc; ++i) {
+    Eigen::Matrix3d R_IC;
+    if (is_grasp_[i]) {
+      R_IC = obj_.X_IH[i].linear() * p_.R_handle_cone[i];
+    } else {
+      const auto& c = S::contacts[i];
+      R_IC = (c.agent == Agent::robot ? robot_.X_IC[local_index(i)] : human_.X_IC[local_index(i)])
+                 .linear();
+    }
+    auto rows = A.template block<kConeRows, 6>(kConeRows * i, 6 * i);
+    rotate_cone(cone_C_[i], R_IC, rows);
+    problem_.u.template segment<kConeRows>(kConeRows * i) = cone_d_[i];
+  }
+}
+
+}  // namespace ergolift::control

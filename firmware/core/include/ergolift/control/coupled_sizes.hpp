@@ -1,0 +1,62 @@
+#pragma once
+// Compile-time sizes and index maps of the coupled robot-human-object system of one
+// generated scenario (the Scenario struct of ergolift/gen/<name>/scenario.hpp).
+#include <array>
+
+#include <Eigen/Core>
+
+#include "ergolift/control/contact_cone.hpp"
+#include "ergolift/control/topology.hpp"
+
+namespace ergolift::control {
+
+template <class S>
+struct CoupledSizes {
+  using Robot = typename S::Robot;
+  using Human = typename S::Human;
+  using Object = typename S::Object;
+  static_assert(Robot::floating_base && Human::floating_base && Object::floating_base,
+                "the coupled controller needs floating-base agents");
+  static_assert(Object::n_joints == 0, "the object is one rigid body");
+
+  static constexpr int nv_robot = Robot::nv;
+  static constexpr int nv_human = Human::nv;
+  static constexpr int nv_object = Object::nv;
+  static constexpr int nv = nv_robot + nv_human + nv_object;
+  static constexpr int nj_robot = Robot::n_joints;
+  static constexpr int nj_human = Human::n_joints;
+  static constexpr int n_torques = nj_robot + nj_human;
+  static constexpr int n_contacts = S::n_contacts;
+  static constexpr int n_wrench = 6 * n_contacts;
+  static constexpr int n_equalities = 18;  // robot momentum, human momentum, object pose
+  static constexpr int n_inequalities = kConeRows * n_contacts;
+
+  static constexpr int count(Agent a) {
+    int n = 0;
+    for (const auto& c : S::contacts) n += c.agent == a ? 1 : 0;
+    return n;
+  }
+  static constexpr int n_contacts_robot = count(Agent::robot);
+  static constexpr int n_contacts_human = count(Agent::human);
+  static_assert(n_contacts_robot + n_contacts_human == n_contacts,
+                "every contact belongs to the robot or the human");
+  static_assert(n_contacts_robot > 0 && n_contacts_human > 0, "both agents need contacts");
+
+  // Global contact index of the k-th contact of agent a.
+  template <int N>
+  static constexpr std::array<int, N> indices(Agent a) {
+    std::array<int, N> idx{};
+    int k = 0;
+    for (int i = 0; i < n_contacts; ++i)
+      if (S::contacts[i].agent == a) idx[k++] = i;
+    return idx;
+  }
+  static constexpr std::array<int, n_contacts_robot> robot_contacts =
+      indices<n_contacts_robot>(Agent::robot);
+  static constexpr std::array<int, n_contacts_human> human_contacts =
+      indices<n_contacts_human>(Agent::human);
+};
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+}  // namespace ergolift::control

@@ -1,0 +1,114 @@
+#pragma once
+// Task-space inverse coupled dynamics (paper, Section III-C), for one agent a:
+//   Λ_a τ_a = b_a(f),   Λ_a = J_a M_a⁻¹ B_a,
+//   b_a(f) = −J_a M_a⁻¹ (J_aᵀ f_a − h_a) + J_o,a ν̇_o(f) − (J̇ν_a − J̇ν_o,a),
+//   τ_a = Λ_a† b_a(f) + N_Λ τ_0,a = τ_0,a + Λ_a† (b_a(f) − Λ_a τ_0,a),
+//   τ_0,a = h_s,a − J_s,aᵀ f_a − (postural feedback),
+// where the object's acceleration follows from the grasp wrenches,
+//   ν̇_o(f) = M_o⁻¹ (−Σ_grasps J_o,iᵀ f_i − h_o) = P_o f + p_o.
+// Every term is affine in the wrench vector f, so the torques are τ_a = T_a f + t_a: the
+// QP's variable is f alone. Λ's block structure is used: an agent's contacts move only its
+// own joints (M and B are block diagonal), so Λ = blkdiag(Λ_robot, Λ_human).
+#include <algorithm>
+#include <array>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "ergolift/control/agent_dynamics.hpp"
+
+namespace ergolift::control {
+
+// A† of a fixed-size matrix, damped by `damping` relative to its mean squared singular
+// value; exact for full-rank matrices up to that damping, smooth through rank loss.
+template <int R, int C>
+inline void damped_pseudo_inverse(const Eigen::Matrix<double, R, C>& A, double damping,
+                                  Eigen::Matrix<double, C, R>& A_pinv) noexcept {
+  if constexpr (R >= C) {
+    Eigen::Matrix<double, C, C> AtA = A.transpose() * A;
+    const double delta = damping * std::max(AtA.trace() / C, 1e-12);
+    AtA.diagonal().array() += delta;
+    A_pinv = AtA.ldlt().solve(A.transpose());
+  } else {
+    Eigen::Matrix<double, R, R> AAt = A * A.transpose();
+    const double delta = damping * std::max(AAt.trace() / R, 1e-12);
+    AAt.diagonal().array() += delta;
+    A_pinv = AAt.ldlt().solve(A).transpose();
+  }
+}
+
+// The object's acceleration as an affine map of the wrenches: ν̇_o = P_o f + p_o.
+template <class ObjectModel, int NC>
+struct ObjectAcceleration {
+  Eigen::Matrix<double, 6, 6 * NC> P;
+  Vector6d p;
+
+  void update(const ObjectDynamics<ObjectModel, NC>& obj,
+              const std::array<bool, NC>& is_grasp) noexcept {
+    for (int i = 0; i < NC; ++i) {
+      if (is_grasp[i])
+        P.template middleCols<6>(6 * i) = -obj.M_llt.solve(obj.J_handle[i].transpose());
+      else
+        P.template middleCols<6>(6 * i).setZero();
+    }
+    p = -obj.M_llt.solve(obj.h);
+  }
+};
+
+// τ_a = T f + t for one agent with NCa contacts among NC.
+template <class Model, int NCa, int NC>
+struct AgentTorqueMap {
+  static constexpr int nv = Model::nv;
+  static constexpr int nj = Model::n_joints;
+  static constexpr int nk = 6 * NCa;
+  static constexpr int nf = 6 * NC;
+
+  Eigen::Matrix<double, nj, nf> T;
+  Eigen::Matrix<double, nj, 1> t;
+
+  // Scratch, kept here so that nothing lives on a large stack frame.
+  Eigen::Matrix<double, nk, nj> Lambda;
+  Eigen::Matrix<double, nj, nk> Lambda_pinv;
+  Eigen::Matrix<double, nk, nk> G;
+  Eigen::Matrix<double, nk, 6> J_obj;
+  Eigen::Matrix<double, nk, nf> Bf;
+  Eigen::Matrix<double, nk, 1> b0;
+  Eigen::Matrix<double, nj, nf> E;
+  Eigen::Matrix<double, nk, nf> R;
+
+  // `contacts` maps this agent's k-th contact to its global index; `tau0_const` is
+  // h_s − (postural feedback), the constant part of τ_0.
+  void update(const AgentDynamics<Model, NCa>& dyn, const std::array<int, NCa>& contacts,
+              const std::array<Eigen::Matrix<double, 6, 6>, NC>& J_handle,
+              const std::array<Vector6d, NC>& Jdot_nu_handle,
+              const Eigen::Matrix<double, 6, nf>& P_o, const Vector6d& p_o,
+              const Eigen::Matrix<double, nj, 1>& tau0_const, double damping) noexcept {
+    G.noalias() = dyn.J * dyn.Minv_JT;
+    Lambda = dyn.Minv_JT.template bottomRows<nj>().transpose();
+    E.setZero();
+    Bf.setZero();
+    for (int k = 0; k < NCa; ++k) {
+      const int i = contacts[k];
+      J_obj.template middleRows<6>(6 * k) = J_handle[i];
+      b0.template segment<6>(6 * k) =
+          -(dyn.Jdot_nu.template segment<6>(6 * k) - Jdot_nu_handle[i]);
+      Bf.template middleCols<6>(6 * i) = -G.template middleCols<6>(6 * k);
+      E.template middleCols<6>(6 * i) =
+          -dyn.J.template block<6, nj>(6 * k, nv - nj).transpose();
+    }
+    b0.noalias() += dyn.J * dyn.Minv_h;
+    b0.noalias() += J_obj * p_o;
+    Bf.noalias() += J_obj * P_o;
+
+    damped_pseudo_inverse(Lambda, damping, Lambda_pinv);
+    R = Bf;
+    R.noalias() -= Lambda * E;
+    T = E;
+    T.noalias() += Lambda_pinv * R;
+    b0.noalias() -= Lambda * tau0_const;
+    t = tau0_const;
+    t.noalias() += Lambda_pinv * b0;
+  }
+};
+
+}  // namespace ergolift::control

@@ -1,0 +1,97 @@
+#pragma once
+// Trajectory advancement (paper, Section III-B): a free parameter psi in [0, n_ref] moves the
+// robot's joint reference along the piecewise-linear path through the reference postures
+//   s_des(psi) = s_i + Δs_i (psi - i),   i <= psi < i + 1,   Δs_i = s_{i+1} - s_i,
+// with the right derivative  s_dot_des = Δs_i psi_dot. psi_dot is the least-squares
+// solution of  J_s Δs psi_dot = p_dot*,  p_dot* = p_dot_des + K_track (p_des - p),
+// the robot hands' positions following the person's hands plus an offset.
+// (The paper prints the segment as s_i + Δs_i (psi - i - 1); the path through the postures
+// is the one above, which is continuous.)
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace ergolift::control {
+
+template <int NJ, int MaxPostures, int NTask>
+class TrajectoryAdvancement {
+ public:
+  using Joints = Eigen::Matrix<double, NJ, 1>;
+  using TaskVector = Eigen::Matrix<double, NTask, 1>;
+  using TaskJacobian = Eigen::Matrix<double, NTask, NJ>;
+
+  // Postures s_0 ... s_{n-1}; psi ranges over [0, n - 1].
+  bool configure(const std::array<Joints, MaxPostures>& postures, int n_postures, double gain,
+                 double max_step) noexcept {
+    if (n_postures < 1 || n_postures > MaxPostures || !(gain >= 0.0) || !(max_step > 0.0))
+      return false;
+    postures_ = postures;
+    n_ = n_postures;
+    gain_ = gain;
+    max_step_ = max_step;
+    psi_ = 0.0;
+    psi_dot_ = 0.0;
+    return true;
+  }
+
+  void reset(double psi) noexcept {
+    psi_ = std::clamp(psi, 0.0, psi_max());
+    psi_dot_ = 0.0;
+  }
+
+  double psi() const noexcept { return psi_; }
+  double psi_dot() const noexcept { return psi_dot_; }
+  double psi_max() const noexcept { return static_cast<double>(n_ - 1); }
+
+  // The segment psi lies on; the last posture belongs to the last segment.
+  int segment(double psi) const noexcept {
+    if (n_ < 2) return 0;
+    return std::clamp(static_cast<int>(std::floor(psi)), 0, n_ - 2);
+  }
+
+  Joints delta(double psi) const noexcept {
+    if (n_ < 2) return Joints::Zero();
+    const int i = segment(psi);
+    return postures_[i + 1] - postures_[i];
+  }
+
+  Joints desired(double psi) const noexcept {
+    if (n_ < 2) return postures_[0];
+    const int i = segment(psi);
+    return postures_[i] + delta(psi) * (psi - i);
+  }
+
+  Joints desired_rate() const noexcept { return delta(psi_) * psi_dot_; }
+
+  // One tick: J_s (hand position rows, joint columns, at the current configuration), the
+  // hands' positions p, their desired positions and velocities. Returns psi_dot.
+  double step(const TaskJacobian& J_s, const TaskVector& p, const TaskVector& p_des,
+              const TaskVector& p_dot_des, double dt) noexcept {
+    if (n_ < 2 || !(dt > 0.0)) {
+      psi_dot_ = 0.0;
+      return 0.0;
+    }
+    const TaskVector a = J_s * delta(psi_);
+    const TaskVector p_dot_star = p_dot_des + gain_ * (p_des - p);
+    const double aa = a.squaredNorm();
+    double rate = aa > 1e-12 ? a.dot(p_dot_star) / aa : 0.0;  // (J_s Δs)† p_dot*
+    if (!std::isfinite(rate)) rate = 0.0;
+    const double step = std::clamp(rate * dt, -max_step_, max_step_);
+    const double next = std::clamp(psi_ + step, 0.0, psi_max());
+    psi_dot_ = (next - psi_) / dt;
+    psi_ = next;
+    return psi_dot_;
+  }
+
+ private:
+  std::array<Joints, MaxPostures> postures_{};
+  int n_ = 0;
+  double gain_ = 0.0;
+  double max_step_ = 0.5;
+  double psi_ = 0.0;
+  double psi_dot_ = 0.0;
+};
+
+}  // namespace ergolift::control

@@ -1,0 +1,176 @@
+// Runs the controller's tick on synthetic inputs — a standing robot and person holding the
+// box, the person swaying so that every matrix changes every tick — and prints the compute
+// time per tick (p50, p99, p99.9, max), its split between the dynamics kernels, the
+// assembly of the QP and the QP solve, the QP iterations, and the heap allocations per tick.
+#include "bench.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include ERGOLIFT_RT_CONTROLLER_HEADER  // first: the controller is compiled once, in its library
+#include "ergolift/config/references.hpp"
+#include "ergolift/config/standing_scene.hpp"
+#include "ergolift/heap_counter.hpp"
+
+namespace ergolift::rt {
+namespace {
+
+using S = ERGOLIFT_RT_SCENARIO_TYPE;
+
+std::uint64_t monotonic_ns() noexcept {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::uint64_t>(ts.tv_sec) * 1000000000ull + static_cast<std::uint64_t>(ts.tv_nsec);
+}
+
+struct Distribution {
+  double p50, p99, p999, max, mean;
+};
+
+Distribution distribution(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))]; };
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return {at(0.5), at(0.99), at(0.999), v.back(), sum / v.size()};
+}
+
+struct Options {
+  std::string scenario = ERGOLIFT_DEFAULT_SCENARIO;
+  std::string references;
+  long ticks = 20000;
+  bool json = false;
+};
+
+bool parse(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    if (a == "--scenario") {
+      const char* v = value();
+      if (!v) return false;
+      o.scenario = v;
+    } else if (a == "--references") {
+      const char* v = value();
+      if (!v) return false;
+      o.references = v;
+    } else if (a == "--ticks") {
+      const char* v = value();
+      char* end = nullptr;
+      o.ticks = v ? std::strtol(v, &end, 10) : 0;
+      if (!v || *end != '\0' || o.ticks < 1) {
+        std::cerr << "ergolift-rt bench: --ticks: expected a positive integer, got '"
+                  << (v ? v : "") << "'\n";
+        return false;
+      }
+    } else if (a == "--json") {
+      o.json = true;
+    } else {
+      std::cerr << "ergolift-rt bench: unknown option '" << a << "'\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+int run_bench(int argc, char** argv) {
+  Options o;
+  if (!parse(argc, argv, o)) return 2;
+  using Controller = control::CollaborativeController<S>;
+  auto controller = std::make_unique<Controller>();
+  std::unique_ptr<config::StandingScene<S>> scene;
+  try {
+    const codegen::Scenario scenario = codegen::load_scenario(o.scenario);
+    scene = std::make_unique<config::StandingScene<S>>(config::StandingScene<S>::make(scenario));
+    if (!o.references.empty()) {
+      std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
+      std::vector<Eigen::VectorXd> postures;
+      for (const auto& p : config::read_references(o.references, names)) postures.push_back(p.robot_joints);
+      scene->parameters = config::controller_parameters<S>(scenario, postures);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  if (controller->configure(scene->parameters, monotonic_ns) != control::ControllerStatus::ok ||
+      controller->activate(scene->inputs) != control::ControllerStatus::ok) {
+    std::cerr << "error: the controller rejected the scenario's parameters or the scene\n";
+    return 1;
+  }
+
+  std::vector<double> total, dynamics, assembly, qp, iterations;
+  total.reserve(o.ticks);
+  dynamics.reserve(o.ticks);
+  assembly.reserve(o.ticks);
+  qp.reserve(o.ticks);
+  iterations.reserve(o.ticks);
+  auto in = scene->inputs;
+  typename Controller::Outputs out;
+  long failed = 0;
+  std::uint64_t allocations = 0;
+  for (long k = 0; k < o.ticks; ++k) {
+    scene->sway(1e-3 * static_cast<double>(k), in);
+    const HeapCounter counter;
+    controller->tick(in, out);
+    allocations += counter.allocations();
+    failed += out.status != control::TickStatus::ok;
+    total.push_back(1e-3 * out.timings.total_ns);
+    dynamics.push_back(1e-3 * out.timings.dynamics_ns);
+    assembly.push_back(1e-3 * out.timings.assembly_ns);
+    qp.push_back(1e-3 * out.timings.qp_ns);
+    iterations.push_back(out.qp_iterations);
+  }
+  const Distribution t = distribution(total), d = distribution(dynamics),
+                     a = distribution(assembly), q = distribution(qp),
+                     it = distribution(iterations);
+  const double allocations_per_tick = static_cast<double>(allocations) / static_cast<double>(o.ticks);
+  using Sizes = control::CoupledSizes<S>;
+  if (o.json) {
+    auto obj = [](const Distribution& x) {
+      std::ostringstream s;
+      s << "{\"p50\": " << x.p50 << ", \"p99\": " << x.p99 << ", \"p99_9\": " << x.p999
+        << ", \"max\": " << x.max << ", \"mean\": " << x.mean << "}";
+      return s.str();
+    };
+    std::cout << "{\"scenario\": \"" << S::name << "\", \"ticks\": " << o.ticks
+              << ", \"qp\": {\"variables\": " << Sizes::n_wrench << ", \"equalities\": "
+              << Sizes::n_equalities << ", \"inequalities\": " << Sizes::n_inequalities << "}"
+              << ", \"unit\": \"us\", \"total\": " << obj(t) << ", \"dynamics\": " << obj(d)
+              << ", \"assembly\": " << obj(a) << ", \"qp_solve\": " << obj(q)
+              << ", \"qp_iterations\": " << obj(it) << ", \"failed_ticks\": " << failed
+              << ", \"heap_allocations_per_tick\": " << allocations_per_tick << "}\n";
+  } else {
+    std::cout << "ergolift-rt bench: scenario " << S::name << ", " << o.ticks << " ticks, QP "
+              << Sizes::n_wrench << " variables, " << Sizes::n_equalities << " equalities, "
+              << Sizes::n_inequalities << " inequalities\n"
+              << std::fixed << std::setprecision(1)
+              << "  compute per tick (us)      p50     p99   p99.9     max    mean\n";
+    auto row = [](const char* name, const Distribution& x) {
+      std::cout << "  " << std::left << std::setw(22) << name << std::right << std::setw(8) << x.p50
+                << std::setw(8) << x.p99 << std::setw(8) << x.p999 << std::setw(8) << x.max
+                << std::setw(8) << x.mean << "\n";
+    };
+    row("total", t);
+    row("  kinematics+dynamics", d);
+    row("  assembly", a);
+    row("  QP solve", q);
+    row("QP iterations", it);
+    std::cout << "  failed ticks " << failed << ", heap allocations per tick "
+              << allocations_per_tick << "\n";
+  }
+  return failed == 0 ? 0 : 3;
+}
+
+}  // namespace ergolift::rt

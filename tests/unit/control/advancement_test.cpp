@@ -1,0 +1,95 @@
+// Trajectory advancement: the paper's piecewise-linear joint reference and its right
+// derivative, and psi following a hand that goes up and down.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ergolift/control/trajectory_advancement.hpp"
+
+namespace {
+
+using Advancement = ergolift::control::TrajectoryAdvancement<3, 8, 3>;
+using Joints = Advancement::Joints;
+
+Advancement three_postures(double gain = 3000.0, double max_step = 0.5) {
+  std::array<Joints, 8> postures{};
+  postures[0] = Joints(0.0, 0.0, 0.0);
+  postures[1] = Joints(1.0, -0.5, 0.2);
+  postures[2] = Joints(1.5, -1.5, 0.2);
+  Advancement a;
+  EXPECT_TRUE(a.configure(postures, 3, gain, max_step));
+  return a;
+}
+
+TEST(TrajectoryAdvancement, PiecewiseLinearReferenceAndRightDerivative) {
+  const Advancement a = three_postures();
+  EXPECT_TRUE(a.desired(0.0).isApprox(Joints(0, 0, 0)));
+  EXPECT_TRUE(a.desired(0.5).isApprox(Joints(0.5, -0.25, 0.1)));
+  EXPECT_TRUE(a.desired(1.0).isApprox(Joints(1.0, -0.5, 0.2)));
+  EXPECT_TRUE(a.desired(1.5).isApprox(Joints(1.25, -1.0, 0.2)));
+  EXPECT_TRUE(a.desired(2.0).isApprox(Joints(1.5, -1.5, 0.2)));
+  // Right derivative: at a knot, the next segment's slope; at the end, the last one's.
+  EXPECT_TRUE(a.delta(0.99).isApprox(Joints(1.0, -0.5, 0.2)));
+  EXPECT_TRUE(a.delta(1.0).isApprox(Joints(0.5, -1.0, 0.0)));
+  EXPECT_TRUE(a.delta(2.0).isApprox(Joints(0.5, -1.0, 0.0)));
+  EXPECT_DOUBLE_EQ(a.psi_max(), 2.0);
+}
+
+TEST(TrajectoryAdvancement, RejectsBadConfiguration) {
+  Advancement a;
+  std::array<Joints, 8> postures{};
+  EXPECT_FALSE(a.configure(postures, 0, 1.0, 0.5));
+  EXPECT_FALSE(a.configure(postures, 9, 1.0, 0.5));
+  EXPECT_FALSE(a.configure(postures, 2, -1.0, 0.5));
+  EXPECT_FALSE(a.configure(postures, 2, 1.0, 0.0));
+}
+
+// A robot whose hand is p = J_s s and follows s_des exactly; the person's hand goes up to
+// the height of the last posture's hand, beyond it, then back down below the first.
+TEST(TrajectoryAdvancement, PsiFollowsTheHandUpAndDownWithinRange) {
+  Advancement a = three_postures(20.0, 0.5);
+  Eigen::Matrix3d J_s;
+  J_s << 0.1, 0.0, 0.0, 0.0, 0.1, 0.0, 0.2, -0.1, 0.3;  // hand height mostly from joint 0
+  const double dt = 0.001;
+  double psi_max_seen = 0.0, psi_prev = 0.0;
+  bool went_up = false, went_down = false;
+  const Eigen::Vector3d top = J_s * a.desired(2.0);
+  for (int k = 0; k < 12000; ++k) {
+    const double t = k * dt;
+    // 0-5 s: up to 1.2 × the top; 5-12 s: down to below the bottom.
+    const double w = t < 5.0 ? 1.2 * t / 5.0 : 1.2 - 1.4 * (t - 5.0) / 7.0;
+    const double w_dot = t < 5.0 ? 1.2 / 5.0 : -1.4 / 7.0;
+    const Eigen::Vector3d p = J_s * a.desired(a.psi());
+    a.step(J_s, p, w * top, w_dot * top, dt);
+    EXPECT_GE(a.psi(), 0.0);
+    EXPECT_LE(a.psi(), 2.0);
+    if (t < 5.0 && a.psi() > psi_prev + 1e-12) went_up = true;
+    if (t > 6.0 && a.psi() < psi_prev - 1e-12) went_down = true;
+    psi_max_seen = std::max(psi_max_seen, a.psi());
+    psi_prev = a.psi();
+    // While the target lies between the postures' hands, psi is where the robot's hand
+    // comes closest to it along the path, up to the lag of a gain-20 tracker at the knot.
+    if (t > 1.0 && t < 4.0 && k % 100 == 0) {
+      double best = 0.0, best_d = 1e9;
+      for (double s = 0.0; s <= 2.0; s += 1e-3) {
+        const double d = (J_s * a.desired(s) - w * top).norm();
+        if (d < best_d) best_d = d, best = s;
+      }
+      EXPECT_NEAR(a.psi(), best, 0.1) << t;
+    }
+  }
+  EXPECT_TRUE(went_up);
+  EXPECT_TRUE(went_down);
+  EXPECT_DOUBLE_EQ(psi_max_seen, 2.0);  // clamped at the top
+  EXPECT_DOUBLE_EQ(a.psi(), 0.0);       // and at the bottom
+}
+
+TEST(TrajectoryAdvancement, StepIsClamped) {
+  Advancement a = three_postures(1e9, 0.5);
+  const Eigen::Matrix3d J_s = Eigen::Matrix3d::Identity();
+  a.step(J_s, Eigen::Vector3d::Zero(), Eigen::Vector3d(10, 0, 0), Eigen::Vector3d::Zero(), 0.001);
+  EXPECT_DOUBLE_EQ(a.psi(), 0.5);
+  EXPECT_DOUBLE_EQ(a.psi_dot(), 500.0);
+}
+
+}  // namespace

@@ -1,0 +1,34 @@
+// The tick allocates nothing: 10⁵ ticks of the paper scenario with moving inputs.
+#include <gtest/gtest.h>
+
+#include "ergolift/gen/paper/controller.hpp"
+// (first: the controller is compiled once, in its own library)
+#include "ergolift/config/standing_scene.hpp"
+#include "ergolift/heap_counter.hpp"
+
+namespace {
+
+using namespace ergolift;
+using S = gen::paper::Scenario;
+
+TEST(ControllerAllocation, NoHeapInHundredThousandTicks) {
+  const codegen::Scenario scenario =
+      codegen::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml");
+  auto scene = config::StandingScene<S>::make(scenario);
+  auto controller = std::make_unique<control::CollaborativeController<S>>();
+  ASSERT_EQ(controller->configure(scene.parameters), control::ControllerStatus::ok);
+  ASSERT_EQ(controller->activate(scene.inputs), control::ControllerStatus::ok);
+  auto in = scene.inputs;
+  control::ControllerOutputs<S> out;
+  int ok = 0;
+  HeapCounter counter;
+  for (int k = 0; k < 100000; ++k) {
+    scene.sway(1e-3 * k, in);  // every matrix changes every tick
+    ok += controller->tick(in, out) == control::TickStatus::ok;
+  }
+  EXPECT_EQ(counter.allocations(), 0u);
+  EXPECT_EQ(counter.deallocations(), 0u);
+  EXPECT_GT(ok, 99000);
+}
+
+}  // namespace

@@ -1,0 +1,3 @@
+add_executable(heap_counter_test heap_counter_test.cpp)
+target_link_libraries(heap_counter_test PRIVATE ergolift_heap_counter Eigen3::Eigen GTest::gtest_main)
+gtest_discover_tests(heap_counter_test)
