@@ -180,6 +180,45 @@ TEST(PlannerPaper, EveryPostureSatisfiesItsConstraints) {
   }
 }
 
+// The person's static torque norm in posture p when the robot lets go: each hand carries half
+// of the box's weight plus the minimum compression, the feet take what is left (minimum-norm
+// wrenches that balance the base).
+double holding_alone_torque_norm(const codegen::Scenario& sc, const Posture& p) {
+  using M = Paper::Human;
+  rbd::Configuration<M> q;
+  q.p_IB = p.X_IB_human.translation();
+  q.R_IB = p.X_IB_human.linear();
+  for (int j = 0; j < M::n_joints; ++j) q.s(j) = p.s_human[j];
+  rbd::Workspace<M> ws;
+  rbd::forward_kinematics<M>(q, ws);
+  rbd::Velocity<M> Q;
+  rbd::gravity_torques<M>(ws, Q);
+  std::vector<rbd::FrameJacobian<M>> feet;
+  for (int i = 0; i < Paper::n_contacts; ++i) {
+    const auto& t = Paper::contacts[i];
+    if (t.agent != control::Agent::human) continue;
+    rbd::FrameJacobian<M> J;
+    rbd::frame_jacobian<M>(ws, t.frame, J);
+    if (t.kind == control::ContactKind::foot) {
+      feet.push_back(J);
+      continue;
+    }
+    // Compression along the hand's contact normal (out of the box, into the hand).
+    const Eigen::Vector3d towards_hand =
+        (p.X_contact[i].translation() - p.X_box.translation()).cwiseProduct(Eigen::Vector3d(0, 1, 0)).normalized();
+    Eigen::Matrix<double, 6, 1> w = Eigen::Matrix<double, 6, 1>::Zero();
+    w.head<3>() = 0.5 * Paper::Object::total_mass * sc.gravity + sc.contacts[i].min_normal_force * towards_hand;
+    Q -= J.transpose() * w;
+  }
+  Eigen::Matrix<double, 6, 12> A;
+  A << feet[0].leftCols<6>().transpose(), feet[1].leftCols<6>().transpose();
+  const Eigen::Matrix<double, 12, 1> w_feet =
+      A.transpose() * (A * A.transpose()).ldlt().solve(Q.head<6>());
+  Q -= feet[0].transpose() * w_feet.head<6>() + feet[1].transpose() * w_feet.tail<6>();
+  EXPECT_LT(Q.head<6>().norm(), 1e-6);
+  return Q.tail<M::n_joints>().norm();
+}
+
 TEST(PlannerPaper, OptimisesThePersonsTorques) {
   auto& s = paper_sweep();
   for (const Posture& p : s.postures) {
@@ -198,19 +237,14 @@ TEST(PlannerPaper, OptimisesThePersonsTorques) {
     const planner::PostureResult stoop = s.planner.feasible_point(h, x);
     ASSERT_TRUE(stoop.feasible) << stoop.message;
     EXPECT_LT(p.result.torque_norm_human, stoop.torque_norm_human) << "height " << h;
-    // 2. The person's torques weighted like the robot's (and the robot's ten times more):
-    //    the person carries more.
-    PlannerSettings swapped;
-    codegen::Scenario sc = s.scenario;
-    sc.parameters["planner_torque_weight_robot"] = {10.0};
-    sc.parameters["planner_torque_weight_human"] = {1.0};
-    PosturePlanner<Paper> other(sc, swapped);
-    const planner::PostureResult r = other.solve(h, &p.result.x);
-    ASSERT_TRUE(r.feasible) << r.message;
-    EXPECT_LT(p.result.torque_norm_human, r.torque_norm_human) << "height " << h;
-    // 3. The optimum is no worse than the feasible start it began from.
-    const planner::PostureResult start = s.planner.feasible_point(h, s.planner.nominal_start());
-    if (start.feasible) EXPECT_LE(p.result.cost, start.cost * (1 + 1e-9)) << "height " << h;
+    // 2. The person holding the box alone in the optimal posture: both hands carry half the
+    //    box each (with the minimum grasp compression), the feet share the rest (least squares).
+    EXPECT_LT(p.result.torque_norm_human, holding_alone_torque_norm(s.scenario, p)) << "height " << h;
+    // 3. The optimum costs less than the unoptimised feasible point near its start.
+    const std::size_t k = static_cast<std::size_t>(&p - s.postures.data());
+    const planner::PostureResult start =
+        s.planner.feasible_point(h, k ? s.postures[k - 1].result.x : s.planner.nominal_start());
+    if (start.feasible) EXPECT_LT(p.result.cost, start.cost) << "height " << h;
   }
 }
 

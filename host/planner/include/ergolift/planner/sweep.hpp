@@ -52,19 +52,35 @@ Posture decode(PosturePlanner<S>& planner, const PostureResult& r) {
   return p;
 }
 
-// Solves every height in order; `progress` is called after each. Stops at the first
-// infeasible height (its result is the last element, with feasible = false).
+// Solves every height in order; `progress` is called after each. Each height starts from the
+// previous solutions extrapolated linearly in height (from the previous solution alone for the
+// second height, and again when the extrapolated start fails). Stops at the first infeasible
+// height (its result is the last element, with feasible = false).
 template <class S>
 std::vector<Posture> sweep(PosturePlanner<S>& planner, const std::vector<double>& heights,
                            const std::function<void(int, const PostureResult&)>& progress = {}) {
   std::vector<Posture> out;
-  Eigen::VectorXd warm;
   for (std::size_t k = 0; k < heights.size(); ++k) {
-    const PostureResult r = planner.solve(heights[k], warm.size() ? &warm : nullptr);
+    PostureResult r;
+    if (k >= 2 && heights[k - 1] != heights[k - 2]) {
+      const Eigen::VectorXd& x1 = out[k - 1].result.x;
+      const Eigen::VectorXd& x0 = out[k - 2].result.x;
+      const Eigen::VectorXd start =
+          x1 + (x1 - x0) * ((heights[k] - heights[k - 1]) / (heights[k - 1] - heights[k - 2]));
+      r = planner.solve(heights[k], &start);
+      if (!r.feasible) {
+        const double spent = r.seconds;
+        const int evaluations = r.evaluations;
+        r = planner.solve(heights[k], &x1);
+        r.seconds += spent;
+        r.evaluations += evaluations;
+      }
+    } else {
+      r = planner.solve(heights[k], k ? &out[k - 1].result.x : nullptr);
+    }
     out.push_back(decode(planner, r));
     if (progress) progress(static_cast<int>(k), r);
     if (!r.feasible) break;
-    warm = r.x;
   }
   return out;
 }
