@@ -169,7 +169,7 @@ class EqualityElimination {
   // and U₁(j, i) = E(i, j).
   template <int Free>
   void solve_x(int r, int free) noexcept {
-    const auto tail = [free](auto&& v) {
+    const auto tail = [&](auto&& v) {
       if constexpr (Free == Eigen::Dynamic) {
         return v.tail(free);
       } else {
