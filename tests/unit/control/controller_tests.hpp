@@ -213,6 +213,38 @@ TYPED_TEST_P(ControllerTest, PsiFollowsThePersonsHandsUpAndDown) {
   EXPECT_LT((out.s_des - expected).norm(), 1e-12);
 }
 
+// An infeasible QP is reported: the previous torques are held for the configured number of
+// ticks, then the torques are zero. Here the robot's base is said to slide sideways at
+// 100 m/s: stopping it needs more friction than the feet can give.
+TYPED_TEST_P(ControllerTest, FailedQpHoldsTheLastTorquesForBoundedTicks) {
+  auto params = this->scene_.parameters;
+  params.qp_failure_hold_ticks = 3;
+  typename TestFixture::Controller controller;
+  ASSERT_EQ(controller.configure(params), control::ControllerStatus::ok);
+  ASSERT_EQ(controller.activate(this->scene_.inputs), control::ControllerStatus::ok);
+  typename TestFixture::Controller::Outputs out;
+  ASSERT_EQ(controller.tick(this->scene_.inputs, out), control::TickStatus::ok);
+  const auto tau_ok = out.tau_robot;
+  ASSERT_GT(tau_ok.norm(), 0.0);
+  auto in = this->scene_.inputs;
+  in.nu_robot(1) = 100.0;
+  for (int k = 1; k <= 5; ++k) {
+    const auto status = controller.tick(in, out);
+    EXPECT_NE(out.qp_status, qp::QpStatus::optimal);
+    EXPECT_EQ(out.failed_ticks, k);
+    if (k <= 3) {
+      EXPECT_EQ(status, control::TickStatus::qp_failed_holding);
+      EXPECT_EQ(out.tau_robot, tau_ok);
+    } else {
+      EXPECT_EQ(status, control::TickStatus::qp_failed);
+      EXPECT_EQ(out.tau_robot.norm(), 0.0);
+    }
+  }
+  // And it recovers as soon as the QP is solvable again.
+  EXPECT_EQ(controller.tick(this->scene_.inputs, out), control::TickStatus::ok);
+  EXPECT_EQ(out.failed_ticks, 0);
+}
+
 // The bench's scene finds the arm joints by name; they are the ones the tests name.
 TYPED_TEST_P(ControllerTest, FindsTheArmJointsByName) {
   using S = typename TypeParam::S;
@@ -227,6 +259,7 @@ TYPED_TEST_P(ControllerTest, FindsTheArmJointsByName) {
 }
 
 REGISTER_TYPED_TEST_SUITE_P(ControllerTest, FindsTheArmJointsByName,
+                            FailedQpHoldsTheLastTorquesForBoundedTicks,
                             HoldingStillBalancesEveryAgentInsideTheCones,
                             TorqueMinimisationBeatsFeasibleAlternatives,
                             DisplacedBoxGetsTheCommandedAcceleration,

@@ -240,6 +240,12 @@ ControllerStatus CollaborativeController<S>::configure(const Parameters& p, Cloc
     is_grasp_[i] = c.kind == ContactKind::grasp;
     handle_frame_[i] = is_grasp_[i] ? c.object_frame : -1;
   }
+  // The constant structure of the QP: everything the ticks do not write.
+  problem_.A_eq.setZero();
+  problem_.A.setZero();
+  problem_.l.setConstant(-std::numeric_limits<double>::infinity());
+  problem_.lx.setConstant(-std::numeric_limits<double>::infinity());
+  problem_.ux.setConstant(std::numeric_limits<double>::infinity());
   for (int k = 0; k < ncR; ++k) robot_frames_[k] = S::contacts[Sizes::robot_contacts[k]].frame;
   for (int k = 0; k < ncH; ++k) human_frames_[k] = S::contacts[Sizes::human_contacts[k]].frame;
   configured_ = true;
@@ -392,9 +398,8 @@ void CollaborativeController<S>::assemble_cost(const Inputs& in) noexcept {
 
 template <class S>
 void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) noexcept {
-  auto& A = problem_.A_eq;
+  auto& A = problem_.A_eq;  // the blocks below are the only non-zeros (set in configure())
   auto& b = problem_.b_eq;
-  A.setZero();
   const Eigen::Vector3d g = Eigen::Map<const Eigen::Vector3d>(Robot::gravity.data());
 
   // Robot: L̇* = L̇_des − K_d (L − L_des), L_des from the posture reference.
@@ -461,11 +466,7 @@ void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) 
 
 template <class S>
 void CollaborativeController<S>::assemble_cones() noexcept {
-  auto& A = problem_.A;
-  A.setZero();
-  problem_.l.setConstant(-std::numeric_limits<double>::infinity());
-  problem_.lx.setConstant(-std::numeric_limits<double>::infinity());
-  problem_.ux.setConstant(std::numeric_limits<double>::infinity());
+  auto& A = problem_.A;  // block diagonal; the zeros and the open bounds are set in configure()
   for (int i = 0; i < nc; ++i) {
     Eigen::Matrix3d R_IC;
     if (is_grasp_[i]) {

@@ -1,50 +1,17 @@
 #pragma once
-// Counting replacement of the global allocation functions, for allocation-free tests.
+// The tests' name for the process-wide heap counter of shared/heap_counter, which counts
+// at the C allocator: operator new, Eigen's allocator and every library are all seen.
 //
-// Linking ergolift_test_heap_counter replaces every form of the global operator new and
-// operator delete (plain, nothrow, aligned, sized). Each call increments process-wide
-// atomic counters; the allocation itself goes to std::malloc / std::aligned_alloc.
-//
-// Usage:
 //   ergolift::test::HeapCounter counter;   // starts counting from zero
 //   run_the_tick();
 //   EXPECT_EQ(counter.allocations(), 0);
-//
-// Counts are process-wide (all threads), so keep other threads quiet inside a scope.
-// malloc/calloc/realloc called directly (not through operator new) are not counted.
-
-#include <cstdint>
+#include "ergolift/heap_counter.hpp"
 
 namespace ergolift::test {
 
-// Totals since program start.
-std::uint64_t total_allocations() noexcept;
-std::uint64_t total_deallocations() noexcept;
-std::uint64_t total_allocated_bytes() noexcept;
-
-// Counts the allocations and deallocations made between construction and the call.
-class HeapCounter {
- public:
-  HeapCounter() noexcept { reset(); }
-  void reset() noexcept {
-    allocations_at_start_ = total_allocations();
-    deallocations_at_start_ = total_deallocations();
-    bytes_at_start_ = total_allocated_bytes();
-  }
-  [[nodiscard]] std::uint64_t allocations() const noexcept {
-    return total_allocations() - allocations_at_start_;
-  }
-  [[nodiscard]] std::uint64_t deallocations() const noexcept {
-    return total_deallocations() - deallocations_at_start_;
-  }
-  [[nodiscard]] std::uint64_t allocated_bytes() const noexcept {
-    return total_allocated_bytes() - bytes_at_start_;
-  }
-
- private:
-  std::uint64_t allocations_at_start_ = 0;
-  std::uint64_t deallocations_at_start_ = 0;
-  std::uint64_t bytes_at_start_ = 0;
-};
+using ergolift::HeapCounter;
+using ergolift::total_allocated_bytes;
+using ergolift::total_allocations;
+using ergolift::total_deallocations;
 
 }  // namespace ergolift::test
