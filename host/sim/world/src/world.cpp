@@ -194,7 +194,9 @@ World::World(const codegen::Scenario& scenario, const std::vector<codegen::Model
       eq << "  <weld name=\"grasp/" << c.name << "\" body1=\"" << body1 << "\" body2=\"" << box_body
          << "\" anchor=\"" << numbers({a.x(), a.y(), a.z()}) << "\" relpose=\""
          << numbers({p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) << "\" solref=\""
-         << numbers({opt.weld_solref[0], opt.weld_solref[1]}) << "\" solimp=\""
+         << (gw.robot ? numbers({opt.weld_solref[0], opt.weld_solref[1]})
+                      : numbers({opt.human_weld_solref[0], opt.human_weld_solref[1]}))
+         << "\" solimp=\""
          << numbers({opt.weld_solimp[0], opt.weld_solimp[1], opt.weld_solimp[2],
                      opt.weld_solimp[3], opt.weld_solimp[4]})
          << "\"/>\n";

@@ -42,7 +42,10 @@ struct WorldOptions {
   double foot_thickness = 0.02;                     // m, foot box height above the sole
   std::array<double, 2> foot_solref{0.005, 1.0};    // s, damping ratio
   std::array<double, 5> foot_solimp{0.9, 0.95, 0.001, 0.5, 2.0};
-  std::array<double, 2> weld_solref{0.01, 1.0};     // s, damping ratio
+  std::array<double, 2> weld_solref{0.01, 1.0};     // s, damping ratio: robot grasps
+  std::array<double, 2> human_weld_solref{0.01, 1.0};  // the person's grasps (their arms'
+                                                      // compliance: a larger time constant
+                                                      // is a softer grip)
   std::array<double, 5> weld_solimp{0.9, 0.95, 0.001, 0.5, 2.0};
 };
 

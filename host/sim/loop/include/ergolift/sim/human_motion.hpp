@@ -1,0 +1,73 @@
+#pragma once
+// Where the simulated person's configuration q_H(t) comes from. The person is driven
+// kinematically: the motion gives the base pose and the joint positions at any time; the
+// loop differentiates it numerically (central differences) for ν_H and ν̇_H.
+//
+// Built-in motions (waypoints of whole configurations joined by minimum-jerk segments,
+// s(τ) = 10τ³ − 15τ⁴ + 6τ⁵, so velocity and acceleration are zero at every waypoint):
+//   lift    hold `low` 1 s, rise to `high` in 3 s, hold 2 s                    (6 s)
+//   updown  hold `low` 1 s, then twice: rise 3 s, hold 1 s, lower 3 s, hold 1 s (17 s)
+// `low` and `high` are the person's standing postures with the hands at the scenario's
+// lowest and highest reference box height (feet fixed on the ground).
+//
+// Recorded motion file (CSV): a header line `time,<joint>,<joint>,...` naming some or all
+// of the person's joints (radians), then one line per sample, times strictly increasing,
+// starting at 0. Joints not named keep the `low` posture's value; the base keeps the `low`
+// posture's pose. Between samples the joints are interpolated with a cubic Hermite spline
+// (Catmull–Rom slopes); after the last sample the last one is held.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace ergolift::sim {
+
+struct HumanPose {
+  Eigen::Vector3d p_IB = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_IB = Eigen::Matrix3d::Identity();
+  Eigen::VectorXd s;
+};
+
+class HumanMotion {
+ public:
+  virtual ~HumanMotion() = default;
+  virtual HumanPose at(double t) const = 0;
+  virtual double duration() const = 0;
+};
+
+// Minimum-jerk segments between waypoints (times strictly increasing).
+class WaypointMotion final : public HumanMotion {
+ public:
+  struct Waypoint {
+    double time;
+    HumanPose pose;
+  };
+  explicit WaypointMotion(std::vector<Waypoint> waypoints);
+  HumanPose at(double t) const override;
+  double duration() const override { return waypoints_.back().time; }
+
+  static WaypointMotion lift(const HumanPose& low, const HumanPose& high);
+  static WaypointMotion up_and_down(const HumanPose& low, const HumanPose& high, int cycles = 2);
+
+ private:
+  std::vector<Waypoint> waypoints_;
+};
+
+// A recorded file (format above). Throws codegen::InputError naming the file, the line and
+// the field on bad input.
+class RecordedMotion final : public HumanMotion {
+ public:
+  RecordedMotion(const std::string& path, const std::vector<std::string>& joint_names,
+                 const HumanPose& rest);
+  HumanPose at(double t) const override;
+  double duration() const override { return time_.back(); }
+
+ private:
+  HumanPose rest_;
+  std::vector<double> time_;
+  std::vector<Eigen::VectorXd> s_;
+};
+
+double minimum_jerk(double tau);  // 0 at τ ≤ 0, 1 at τ ≥ 1
+
+}  // namespace ergolift::sim

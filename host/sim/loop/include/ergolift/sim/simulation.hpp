@@ -1,0 +1,112 @@
+#pragma once
+// `ergolift sim`: the collaborative controller of the paper scenario lifting the box with
+// the simulated robot (world.hpp) and a kinematically driven person (human_motion.hpp).
+//
+// One tick per MuJoCo step (1 ms of simulated time, the controller's period):
+//   1. the person's configuration q_H(t) from the motion; ν_H, ν̇_H by central differences
+//      (step 1 ms); their hands' frame poses (generated kinematics) move the mocap bodies;
+//   2. the controller's inputs from the world: robot pose, joints and mixed velocity, box
+//      pose and mixed twist; the person's state; the shoe wrenches and the momentum rate
+//      (below), through the same ControllerInputs the robot computer fills;
+//   3. tick(); the robot torques go to the motors; one mj_step.
+// Shoe wrenches: what force shoes would measure. With the wrenches the box applied to the
+// person's hands in the last step (the mocap welds' constraint forces, moved to the hand
+// frames), the base rows of the person's dynamics M ν̇ + h − J_handsᵀ w_hands =
+// [0; τ] + J_feetᵀ w_feet give 6 equations for the feet's 12; their minimum-norm
+// (least-squares) solution splits the load between the feet. Gaussian noise of the
+// configured standard deviations is added. The momentum rate is the central difference
+// of the person's centroidal momentum along the motion.
+// The person's joint torques are the joint rows of the same equation; as a comparison, the
+// same motion carrying the whole box: each hand holds half the box's weight (static
+// estimate, the box's acceleration is neglected).
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ergolift::sim {
+
+struct SimOptions {
+  std::string scenario;             // scenario file (kernels: the paper scenario)
+  std::string motion = "lift";      // lift | updown | a motion file (human_motion.hpp)
+  double duration = -1.0;           // s; < 0: the motion's duration
+  double shoe_force_noise = 0.0;    // N, standard deviation per force component
+  double shoe_moment_noise = 0.0;   // N m, per moment component
+  unsigned seed = 1;
+  // Box heights (m above the soles) of the standing scenes (config::StandingScene) that give
+  // the robot's two reference postures and the person's low and high postures. The scenes
+  // stand straight (no squat), so the heights are those the agents' arms reach; both rises
+  // should be equal for trajectory advancement to follow the person consistently.
+  double robot_heights[2] = {0.60, 0.75};
+  double human_heights[2] = {0.95, 1.10};
+  // Overrides of the scenario's controller parameters (< 0: the scenario's value).
+  double advancement_gain = -1.0;
+  // World (world.hpp): time constant of the person's grasp welds.
+  double human_weld_timeconst = 0.01;  // s
+  int log_every = 10;               // ticks between log rows
+  // Failure thresholds.
+  double fall_height_ratio = 0.8;   // fall: root height below this fraction of its start
+  double box_drop = 0.15;           // m, box below its desired height by more than this
+  int qp_failure_ticks = 50;        // consecutive failed QPs
+};
+
+// One log row (every log_every ticks).
+struct SimSample {
+  double time = 0.0;
+  double p_object[3]{}, p_object_des[3]{}, error[3]{};
+  double orientation_error = 0.0;  // rad, angle of R R_desᵀ
+  double psi = 0.0;
+  double compression_min = 0.0;    // N, smallest simulated grasp compression
+  double robot_com[3]{};
+  double human_torque_norm = 0.0;        // N m, with the robot
+  double human_torque_norm_alone = 0.0;  // N m, carrying the whole box
+  double cop_margin = 0.0;               // m
+  double robot_cop[2]{};                 // m, world xy of the feet's centre of pressure
+  int tick_status = 0;
+  double tick_ms = 0.0;
+  std::vector<double> wrenches;          // f*, 6 per contact, scenario order
+};
+
+struct AxisStats {
+  double max = 0.0, rms = 0.0;
+};
+
+struct SimReport {
+  std::string motion;
+  double duration = 0.0;            // simulated s
+  int ticks = 0;
+  bool failed = false;
+  std::string failure;              // why, when failed
+  AxisStats position_error[3];      // m, x y z
+  AxisStats orientation_error;      // rad
+  double compression_min = 0.0;     // N, simulated robot grasp welds (the person's welds are
+  double compression_min_robot = 0.0;  // kinematic and do not squeeze: README.md)
+  double planned_compression_min = 0.0;  // N, the QP's f* grasp normal forces
+  double cop_margin_min = 0.0;      // m, robot CoP inside its support polygon (> 0 inside)
+  double torque_ratio_max = 0.0;    // max |τ_j| / effort_j of the commanded torques
+  bool torque_limit_exceeded = false;
+  double psi_min = 0.0, psi_max = 0.0;
+  double human_torque_rms = 0.0;        // N m, with the robot
+  double human_torque_rms_alone = 0.0;  // N m, carrying the whole box
+  double human_torque_reduction = 0.0;  // %
+  int qp_failed_ticks = 0;
+  double tick_ms_p50 = 0.0, tick_ms_p99 = 0.0, tick_ms_max = 0.0;  // controller compute
+  double wall_time = 0.0;           // s
+  std::vector<std::string> contact_names;
+  // The scene: hand heights above the soles (mean of both hands) in the robot's two
+  // reference postures and the person's low and high postures.
+  double robot_hand_height[2]{}, human_hand_height[2]{};
+  double advancement_gain = 0.0;    // the value used
+};
+
+// Runs the paper scenario. Throws codegen::InputError / std::runtime_error on bad input.
+// progress(t, duration) is called every 0.1 s of simulated time.
+SimReport run_paper_simulation(const SimOptions& options, std::vector<SimSample>* log = nullptr,
+                               const std::function<void(double, double, const SimSample&)>& progress = {});
+
+std::string report_json(const SimReport& r);
+std::string log_csv(const SimReport& r, const std::vector<SimSample>& log);
+
+// The `ergolift-sim` command line (see --help); returns the exit status.
+int run_sim(int argc, char** argv);
+
+}  // namespace ergolift::sim

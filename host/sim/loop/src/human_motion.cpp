@@ -1,0 +1,133 @@
+#include "ergolift/sim/human_motion.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "ergolift/codegen/scenario.hpp"
+
+namespace ergolift::sim {
+
+double minimum_jerk(double tau) {
+  tau = std::clamp(tau, 0.0, 1.0);
+  return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
+}
+
+namespace {
+HumanPose blend(const HumanPose& a, const HumanPose& b, double w) {
+  HumanPose p;
+  p.p_IB = (1.0 - w) * a.p_IB + w * b.p_IB;
+  p.R_IB = Eigen::Quaterniond(a.R_IB).slerp(w, Eigen::Quaterniond(b.R_IB)).toRotationMatrix();
+  p.s = (1.0 - w) * a.s + w * b.s;
+  return p;
+}
+}  // namespace
+
+WaypointMotion::WaypointMotion(std::vector<Waypoint> waypoints) : waypoints_(std::move(waypoints)) {
+  if (waypoints_.empty()) throw std::invalid_argument("motion: no waypoints");
+  for (std::size_t i = 1; i < waypoints_.size(); ++i)
+    if (!(waypoints_[i].time > waypoints_[i - 1].time))
+      throw std::invalid_argument("motion: waypoint times must increase");
+}
+
+HumanPose WaypointMotion::at(double t) const {
+  if (t <= waypoints_.front().time) return waypoints_.front().pose;
+  for (std::size_t i = 1; i < waypoints_.size(); ++i)
+    if (t < waypoints_[i].time) {
+      const auto& a = waypoints_[i - 1];
+      const auto& b = waypoints_[i];
+      return blend(a.pose, b.pose, minimum_jerk((t - a.time) / (b.time - a.time)));
+    }
+  return waypoints_.back().pose;
+}
+
+WaypointMotion WaypointMotion::lift(const HumanPose& low, const HumanPose& high) {
+  return WaypointMotion({{0.0, low}, {1.0, low}, {4.0, high}, {6.0, high}});
+}
+
+WaypointMotion WaypointMotion::up_and_down(const HumanPose& low, const HumanPose& high, int cycles) {
+  std::vector<Waypoint> w{{0.0, low}, {1.0, low}};
+  double t = 1.0;
+  for (int c = 0; c < cycles; ++c) {
+    w.push_back({t += 3.0, high});
+    w.push_back({t += 1.0, high});
+    w.push_back({t += 3.0, low});
+    w.push_back({t += 1.0, low});
+  }
+  return WaypointMotion(std::move(w));
+}
+
+RecordedMotion::RecordedMotion(const std::string& path, const std::vector<std::string>& joints,
+                               const HumanPose& rest)
+    : rest_(rest) {
+  std::ifstream in(path);
+  if (!in) throw codegen::InputError(path + ": cannot open the motion file");
+  std::string line;
+  if (!std::getline(in, line)) throw codegen::InputError(path + ":1: empty motion file");
+  std::vector<int> column;  // joint index per column after time
+  {
+    std::stringstream ss(line);
+    std::string name;
+    std::getline(ss, name, ',');
+    if (name != "time") throw codegen::InputError(path + ":1: the first column must be 'time'");
+    while (std::getline(ss, name, ',')) {
+      const auto it = std::find(joints.begin(), joints.end(), name);
+      if (it == joints.end())
+        throw codegen::InputError(path + ":1: '" + name + "' is not a joint of the person's model");
+      column.push_back(static_cast<int>(it - joints.begin()));
+    }
+  }
+  int n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(ss, cell, ',')) {
+      try {
+        std::size_t used = 0;
+        v.push_back(std::stod(cell, &used));
+        if (used != cell.size()) throw std::invalid_argument(cell);
+      } catch (const std::exception&) {
+        throw codegen::InputError(path + ":" + std::to_string(n) + ": '" + cell + "' is not a number");
+      }
+    }
+    if (v.size() != column.size() + 1)
+      throw codegen::InputError(path + ":" + std::to_string(n) + ": " + std::to_string(v.size()) +
+                                " values, the header has " + std::to_string(column.size() + 1));
+    if (time_.empty() ? v[0] != 0.0 : !(v[0] > time_.back()))
+      throw codegen::InputError(path + ":" + std::to_string(n) + ": time " + cell +
+                                " must start at 0 and increase");
+    Eigen::VectorXd s = rest.s;
+    for (std::size_t k = 0; k < column.size(); ++k) s(column[k]) = v[k + 1];
+    time_.push_back(v[0]);
+    s_.push_back(s);
+  }
+  if (time_.size() < 2) throw codegen::InputError(path + ": the motion needs at least two samples");
+}
+
+HumanPose RecordedMotion::at(double t) const {
+  HumanPose p = rest_;
+  if (t <= 0.0) {
+    p.s = s_.front();
+    return p;
+  }
+  if (t >= time_.back()) {
+    p.s = s_.back();
+    return p;
+  }
+  const auto k = static_cast<std::size_t>(std::upper_bound(time_.begin(), time_.end(), t) - time_.begin()) - 1;
+  const double t0 = time_[k], t1 = time_[k + 1], h = t1 - t0, u = (t - t0) / h;
+  auto slope = [&](std::size_t i) -> Eigen::VectorXd {
+    const std::size_t a = i == 0 ? 0 : i - 1, b = std::min(i + 1, time_.size() - 1);
+    return (s_[b] - s_[a]) / (time_[b] - time_[a]);
+  };
+  const double h00 = 2 * u * u * u - 3 * u * u + 1, h10 = u * u * u - 2 * u * u + u;
+  const double h01 = -2 * u * u * u + 3 * u * u, h11 = u * u * u - u * u;
+  p.s = h00 * s_[k] + h10 * h * slope(k) + h01 * s_[k + 1] + h11 * h * slope(k + 1);
+  return p;
+}
+
+}  // namespace ergolift::sim

@@ -1,0 +1,3 @@
+#include "ergolift/sim/simulation.hpp"
+
+int main(int argc, char** argv) { return ergolift::sim::run_sim(argc, argv); }

@@ -1,0 +1,414 @@
+// The closed loop of `ergolift sim` for the generated paper scenario (simulation.hpp).
+#include "ergolift/gen/paper/controller.hpp"  // first: the controller is compiled once elsewhere
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <stdexcept>
+
+#include "ergolift/codegen/ir_builder.hpp"
+#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/config/standing_scene.hpp"
+#include "ergolift/sim/human_motion.hpp"
+#include "ergolift/sim/simulation.hpp"
+#include "ergolift/sim/world.hpp"
+
+namespace ergolift::sim {
+namespace {
+
+using S = gen::paper::Scenario;
+using Robot = S::Robot;
+using Human = S::Human;
+using Object = S::Object;
+using Sizes = control::CoupledSizes<S>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+// Rotation vector of R (log map).
+Eigen::Vector3d log_so3(const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+struct HumanState {
+  rbd::Configuration<Human> q;
+  rbd::Velocity<Human> nu = rbd::Velocity<Human>::Zero();
+};
+
+rbd::Configuration<Human> to_configuration(const HumanPose& p) {
+  rbd::Configuration<Human> q;
+  q.p_IB = p.p_IB;
+  q.R_IB = p.R_IB;
+  q.s = p.s;
+  return q;
+}
+
+// q(t) and ν(t) by central differences of the motion (step h).
+HumanState human_state(const HumanMotion& motion, double t, double h) {
+  const HumanPose a = motion.at(t - h), b = motion.at(t + h);
+  HumanState st;
+  st.q = to_configuration(motion.at(t));
+  st.nu.head<3>() = (b.p_IB - a.p_IB) / (2 * h);
+  st.nu.segment<3>(3) = log_so3(b.R_IB * a.R_IB.transpose()) / (2 * h);
+  st.nu.tail<Human::n_joints>() = (b.s - a.s) / (2 * h);
+  return st;
+}
+
+// Inverse dynamics of the person: from the hand wrenches (what the box applies to each hand,
+// at the hand frames), the feet wrenches (base rows, minimum norm) and the joint torques.
+struct HumanDynamics {
+  rbd::Workspace<Human> ws;
+  rbd::MassMatrix<Human> M;
+  rbd::Velocity<Human> h;
+  std::array<rbd::FrameJacobian<Human>, Sizes::n_contacts> J;
+  std::vector<int> hands, feet;  // contact indices in S::contacts
+
+  HumanDynamics() {
+    for (int i = 0; i < Sizes::n_contacts; ++i) {
+      if (S::contacts[i].agent != control::Agent::human) continue;
+      (S::contacts[i].kind == control::ContactKind::foot ? feet : hands).push_back(i);
+    }
+  }
+
+  void update(const HumanState& st) {
+    rbd::forward_kinematics<Human>(st.q, ws);
+    rbd::mass_matrix<Human>(ws, M);
+    rbd::bias_forces<Human>(ws, st.nu, h);
+    for (int i : hands) rbd::frame_jacobian<Human>(ws, S::contacts[i].frame, J[i]);
+    for (int i : feet) rbd::frame_jacobian<Human>(ws, S::contacts[i].frame, J[i]);
+  }
+
+  // Returns the joint torques; writes the feet wrenches (6 per foot contact, in order).
+  Eigen::Matrix<double, Human::n_joints, 1> solve(const rbd::Velocity<Human>& nu_dot,
+                                                  const std::vector<Vector6d>& w_hands,
+                                                  Eigen::VectorXd& w_feet) const {
+    rbd::Velocity<Human> r = M * nu_dot + h;
+    for (std::size_t k = 0; k < hands.size(); ++k) r -= J[hands[k]].transpose() * w_hands[k];
+    Eigen::MatrixXd A(6, 6 * feet.size());
+    for (std::size_t k = 0; k < feet.size(); ++k)
+      A.middleCols(6 * k, 6) = J[feet[k]].leftCols<6>().transpose();
+    w_feet = A.transpose() * (A * A.transpose()).ldlt().solve(r.head<6>());
+    for (std::size_t k = 0; k < feet.size(); ++k)
+      r -= J[feet[k]].transpose() * w_feet.segment<6>(6 * k);
+    return r.tail<Human::n_joints>();
+  }
+};
+
+// Signed distance of p to the boundary of the convex hull of `pts` (positive inside): the
+// smallest signed distance to the hull's edge lines.
+double hull_margin(std::vector<Eigen::Vector2d> pts, const Eigen::Vector2d& p) {
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  };
+  std::vector<Eigen::Vector2d> hull(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {  // Andrew's monotone chain, CCW
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  hull.resize(k - 1);
+  double margin = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d a = hull[i], b = hull[(i + 1) % hull.size()];
+    const Eigen::Vector2d e = (b - a).normalized();
+    margin = std::min(margin, e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x()));
+  }
+  return margin;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
+}
+
+}  // namespace
+
+SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* log,
+                               const std::function<void(double, double, const SimSample&)>& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const codegen::Scenario scenario = codegen::load_scenario(opt.scenario);
+  const std::vector<codegen::ModelIR> irs = codegen::build_scenario_ir(scenario);
+  for (const auto& ir : irs)
+    if ((ir.name == "robot" && ir.n_joints() != Robot::n_joints) ||
+        (ir.name == "human" && ir.n_joints() != Human::n_joints))
+      throw codegen::InputError(opt.scenario + ": agents." + ir.name + ": " +
+                                std::to_string(ir.n_joints()) +
+                                " joints, the kernels were generated for another count");
+  // The robot's reference postures and the person's low and high postures come from
+  // standing scenes at the configured heights; the world starts from the robot's low scene.
+  using Scene = config::StandingScene<S>;
+  const Scene low = Scene::make(scenario, opt.robot_heights[0]);
+  const Scene high = Scene::make(scenario, opt.robot_heights[1]);
+  const Scene human_low = Scene::make(scenario, opt.human_heights[0]);
+  const Scene human_high = Scene::make(scenario, opt.human_heights[1]);
+  HumanPose pose_low, pose_high;
+  pose_low.p_IB = human_low.inputs.q_human.p_IB;
+  pose_low.R_IB = human_low.inputs.q_human.R_IB;
+  pose_low.s = human_low.inputs.q_human.s;
+  pose_high = pose_low;
+  pose_high.p_IB.z() = human_high.inputs.q_human.p_IB.z();  // feet stay where they are
+  pose_high.s = human_high.inputs.q_human.s;
+  std::unique_ptr<HumanMotion> motion;
+  if (opt.motion == "lift") {
+    motion = std::make_unique<WaypointMotion>(WaypointMotion::lift(pose_low, pose_high));
+  } else if (opt.motion == "updown") {
+    motion = std::make_unique<WaypointMotion>(WaypointMotion::up_and_down(pose_low, pose_high));
+  } else {
+    std::vector<std::string> names(Human::joint_names.begin(), Human::joint_names.end());
+    motion = std::make_unique<RecordedMotion>(opt.motion, names, pose_low);
+  }
+  const double duration = opt.duration > 0.0 ? opt.duration : motion->duration();
+
+  const std::vector<Eigen::VectorXd> postures{low.inputs.q_robot.s, high.inputs.q_robot.s};
+  control::ControllerParameters<S> params = config::controller_parameters<S>(scenario, postures);
+  if (opt.advancement_gain >= 0.0) params.advancement_gain = opt.advancement_gain;
+  const double dt = params.period;
+
+  // The world, starting from the low scene.
+  HumanDynamics hd;
+  const double h_fd = dt;
+  HumanState hs = human_state(*motion, 0.0, h_fd);
+  hd.update(hs);
+  auto hand_poses = [&] {
+    std::vector<Eigen::Isometry3d> X;
+    for (int i : hd.hands) X.push_back(rbd::frame_pose<Human>(hd.ws, S::contacts[i].frame));
+    return X;
+  };
+  WorldInitialState init;
+  init.p_robot = low.inputs.q_robot.p_IB;
+  init.R_robot = low.inputs.q_robot.R_IB;
+  init.s_robot = low.inputs.q_robot.s;
+  init.p_object = low.inputs.q_object.p_IB;
+  init.R_object = low.inputs.q_object.R_IB;
+  init.X_I_human_hand = hand_poses();
+  WorldOptions wopt;
+  wopt.timestep = dt;
+  wopt.human_weld_solref[0] = opt.human_weld_timeconst;
+  World world(scenario, irs, init, wopt);
+  const double root0 = world.robot_root_height();
+
+  auto controller = std::make_unique<gen::paper::Controller>();
+  if (controller->configure(params) != control::ControllerStatus::ok)
+    throw std::runtime_error(opt.scenario + ": the controller rejected the parameters");
+
+  auto in = std::make_unique<control::ControllerInputs<S>>();
+  auto out = std::make_unique<control::ControllerOutputs<S>>();
+  std::mt19937 rng(opt.seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const Eigen::Vector3d g_I(0.0, 0.0, -9.81);
+  std::vector<Vector6d> w_hands(hd.hands.size(), Vector6d::Zero());
+  std::vector<Vector6d> w_alone(hd.hands.size(), Vector6d::Zero());
+  for (auto& w : w_alone) w.head<3>() = Object::total_mass * g_I / static_cast<double>(hd.hands.size());
+
+  auto fill_inputs = [&](double t) {
+    in->time = t;
+    Eigen::Vector3d p;
+    Eigen::Matrix3d R;
+    Eigen::VectorXd s, nu;
+    world.robot_state(p, R, s, nu);
+    in->q_robot.p_IB = p;
+    in->q_robot.R_IB = R;
+    in->q_robot.s = s;
+    in->nu_robot = nu;
+    world.object_state(p, R, nu);
+    in->q_object.p_IB = p;
+    in->q_object.R_IB = R;
+    in->nu_object = nu;
+    in->q_human = hs.q;
+    in->nu_human = hs.nu;
+    in->human_timestamp = t;
+  };
+
+  SimReport rep;
+  rep.motion = opt.motion;
+  rep.advancement_gain = params.advancement_gain;
+  {
+    auto hands_z = [](const auto& q, auto agent, auto model_tag) {
+      using M = decltype(model_tag);
+      rbd::Workspace<M> ws;
+      rbd::forward_kinematics<M>(q, ws);
+      double z = 0.0;
+      int n = 0;
+      for (const auto& c : S::contacts)
+        if (c.agent == agent && c.kind == control::ContactKind::grasp) {
+          z += rbd::frame_pose<M>(ws, c.frame).translation().z();
+          ++n;
+        }
+      return z / n;
+    };
+    rep.robot_hand_height[0] = hands_z(low.inputs.q_robot, control::Agent::robot, Robot{});
+    rep.robot_hand_height[1] = hands_z(high.inputs.q_robot, control::Agent::robot, Robot{});
+    rep.human_hand_height[0] = hands_z(to_configuration(pose_low), control::Agent::human, Human{});
+    rep.human_hand_height[1] = hands_z(to_configuration(pose_high), control::Agent::human, Human{});
+  }
+  for (const auto n : S::contact_names) rep.contact_names.emplace_back(n);
+  const int n_ticks = static_cast<int>(std::lround(duration / dt));
+  std::vector<double> tick_ms;
+  tick_ms.reserve(n_ticks);
+  double sum_e2[3]{}, sum_o2 = 0.0, sum_tau2 = 0.0, sum_tau2_alone = 0.0;
+  rep.compression_min = rep.compression_min_robot = rep.planned_compression_min =
+      rep.cop_margin_min = std::numeric_limits<double>::infinity();
+  rep.psi_min = std::numeric_limits<double>::infinity();
+  rep.psi_max = -rep.psi_min;
+  int failed_run = 0;
+  Eigen::VectorXd w_feet;
+  for (int k = 0; k < n_ticks; ++k) {
+    const double t = k * dt;
+    // The person at t, and what the box did to their hands in the last step.
+    hs = human_state(*motion, t, h_fd);
+    const HumanState hs_prev = human_state(*motion, t - h_fd, h_fd);
+    const HumanState hs_next = human_state(*motion, t + h_fd, h_fd);
+    const rbd::Velocity<Human> nu_dot = (hs_next.nu - hs_prev.nu) / (2 * h_fd);
+    hd.update(hs_next);
+    const Vector6d L_next = rbd::centroidal_momentum<Human>(hd.ws, hs_next.nu);
+    hd.update(hs_prev);
+    const Vector6d L_prev = rbd::centroidal_momentum<Human>(hd.ws, hs_prev.nu);
+    hd.update(hs);
+    const auto X_hands = hand_poses();
+    {
+      int kh = 0;
+      for (int g = 0; g < static_cast<int>(world.grasps().size()); ++g) {
+        if (world.grasps()[g].robot) continue;
+        const Vector6d w = world.grasp_wrench_on_object(g);
+        const Eigen::Vector3d p_hand = X_hands[kh].translation();
+        Vector6d on_hand;
+        on_hand.head<3>() = -w.head<3>();
+        on_hand.tail<3>() = -(w.tail<3>() + (world.handle_position(g) - p_hand).cross(w.head<3>()));
+        w_hands[kh++] = on_hand;
+      }
+    }
+    const auto tau_h = hd.solve(nu_dot, w_hands, w_feet);
+    Eigen::VectorXd w_feet_alone;
+    const auto tau_h_alone = hd.solve(nu_dot, w_alone, w_feet_alone);
+    world.set_human_hands(X_hands);
+
+    fill_inputs(t);
+    for (int i = 0; i < w_feet.size(); ++i)
+      in->shoe_wrenches(i) =
+          w_feet(i) + gauss(rng) * ((i % 6) < 3 ? opt.shoe_force_noise : opt.shoe_moment_noise);
+    in->human_momentum_rate = (L_next - L_prev) / (2 * h_fd);
+
+    if (k == 0 && controller->activate(*in, 0.0) != control::ControllerStatus::ok)
+      throw std::runtime_error("the controller refused to activate on the initial scene");
+    const auto c0 = std::chrono::steady_clock::now();
+    const control::TickStatus status = controller->tick(*in, *out);
+    tick_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
+    if (status == control::TickStatus::invalid_input || status == control::TickStatus::not_active) {
+      rep.failed = true;
+      rep.failure = "controller tick status " + std::to_string(static_cast<int>(status)) + " at t = " +
+                    std::to_string(t) + " s";
+      break;
+    }
+    if (status != control::TickStatus::ok) ++rep.qp_failed_ticks;
+    failed_run = status == control::TickStatus::ok ? 0 : failed_run + 1;
+    const Eigen::VectorXd tau = out->tau_robot;
+    for (int j = 0; j < tau.size(); ++j) {
+      const double ratio = std::abs(tau(j)) / world.effort_limits()(j);
+      rep.torque_ratio_max = std::max(rep.torque_ratio_max, ratio);
+    }
+    world.set_robot_torques(tau);
+    world.step();
+
+    // Measures of the state the step started from.
+    SimSample smp;
+    smp.time = t;
+    for (int a = 0; a < 3; ++a) {
+      smp.p_object[a] = in->q_object.p_IB(a);
+      smp.p_object_des[a] = out->p_object_des(a);
+      smp.error[a] = out->object_position_error(a);
+      rep.position_error[a].max = std::max(rep.position_error[a].max, std::abs(smp.error[a]));
+      sum_e2[a] += smp.error[a] * smp.error[a];
+    }
+    smp.orientation_error = std::asin(std::min(1.0, out->object_orientation_error.norm()));
+    rep.orientation_error.max = std::max(rep.orientation_error.max, smp.orientation_error);
+    sum_o2 += smp.orientation_error * smp.orientation_error;
+    smp.psi = out->psi;
+    rep.psi_min = std::min(rep.psi_min, smp.psi);
+    rep.psi_max = std::max(rep.psi_max, smp.psi);
+    smp.compression_min = std::numeric_limits<double>::infinity();
+    for (int g = 0; g < static_cast<int>(world.grasps().size()); ++g) {
+      const GraspWeld& gw = world.grasps()[g];
+      const Eigen::Vector3d n_I = world.handle_rotation(g) * gw.normal_O;
+      const double c = world.grasp_wrench_on_object(g).head<3>().dot(n_I);
+      // Only the robot squeezes in simulation (the person's welds are kinematic).
+      if (gw.robot) smp.compression_min = std::min(smp.compression_min, c);
+      // f* is what the box applies to the hand: compression along −n.
+      const double planned = -out->wrenches.segment<3>(6 * gw.contact_index).dot(n_I);
+      rep.planned_compression_min = std::min(rep.planned_compression_min, planned);
+    }
+    rep.compression_min = std::min(rep.compression_min, smp.compression_min);
+    rep.compression_min_robot = rep.compression_min;
+    const Eigen::Vector3d com = world.robot_com();
+    for (int a = 0; a < 3; ++a) smp.robot_com[a] = com(a);
+    smp.human_torque_norm = tau_h.norm();
+    smp.human_torque_norm_alone = tau_h_alone.norm();
+    sum_tau2 += tau_h.squaredNorm();
+    sum_tau2_alone += tau_h_alone.squaredNorm();
+    {
+      double n_total = 0.0;
+      Eigen::Vector2d cop = Eigen::Vector2d::Zero();
+      std::vector<Eigen::Vector2d> corners;
+      for (const auto& f : world.robot_feet())
+        if (f.normal_force > 1.0) {
+          n_total += f.normal_force;
+          cop += f.normal_force * f.cop.head<2>();
+          corners.insert(corners.end(), f.corners.begin(), f.corners.end());
+        }
+      if (n_total > 0.0) {
+        smp.robot_cop[0] = cop.x() / n_total;
+        smp.robot_cop[1] = cop.y() / n_total;
+      }
+      smp.cop_margin = n_total > 0.0 ? hull_margin(corners, cop / n_total)
+                                     : -std::numeric_limits<double>::infinity();
+      rep.cop_margin_min = std::min(rep.cop_margin_min, smp.cop_margin);
+    }
+    smp.tick_status = static_cast<int>(status);
+    smp.tick_ms = tick_ms.back();
+    smp.wrenches.assign(out->wrenches.data(), out->wrenches.data() + out->wrenches.size());
+    if (log && k % std::max(1, opt.log_every) == 0) log->push_back(smp);
+    if (progress && k % 100 == 0) progress(t, duration, smp);
+    rep.ticks = k + 1;
+
+    // Failure.
+    const double root = world.robot_root_height();
+    const Eigen::Vector3d p_obj(smp.p_object[0], smp.p_object[1], smp.p_object[2]);
+    if (root < opt.fall_height_ratio * root0) {
+      rep.failed = true;
+      rep.failure = "the robot fell: root height " + std::to_string(root) + " m at t = " + std::to_string(t) + " s";
+    } else if (p_obj.z() < out->p_object_des.z() - opt.box_drop) {
+      rep.failed = true;
+      rep.failure = "the box dropped: " + std::to_string(out->p_object_des.z() - p_obj.z()) +
+                    " m below its desired height at t = " + std::to_string(t) + " s";
+    } else if (failed_run > opt.qp_failure_ticks) {
+      rep.failed = true;
+      rep.failure = "the QP failed for " + std::to_string(failed_run) + " consecutive ticks at t = " +
+                    std::to_string(t) + " s";
+    }
+    if (rep.failed) break;
+  }
+  const double n = std::max(1, rep.ticks);
+  for (int a = 0; a < 3; ++a) rep.position_error[a].rms = std::sqrt(sum_e2[a] / n);
+  rep.orientation_error.rms = std::sqrt(sum_o2 / n);
+  rep.human_torque_rms = std::sqrt(sum_tau2 / n);
+  rep.human_torque_rms_alone = std::sqrt(sum_tau2_alone / n);
+  rep.human_torque_reduction =
+      rep.human_torque_rms_alone > 0.0 ? 100.0 * (1.0 - rep.human_torque_rms / rep.human_torque_rms_alone) : 0.0;
+  rep.torque_limit_exceeded = rep.torque_ratio_max > 1.0;
+  rep.duration = rep.ticks * dt;
+  rep.tick_ms_p50 = percentile(tick_ms, 0.5);
+  rep.tick_ms_p99 = percentile(tick_ms, 0.99);
+  rep.tick_ms_max = tick_ms.empty() ? 0.0 : *std::max_element(tick_ms.begin(), tick_ms.end());
+  rep.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return rep;
+}
+
+}  // namespace ergolift::sim

@@ -1,0 +1,208 @@
+// The `ergolift-sim` command line and its output files.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/sim/simulation.hpp"
+
+namespace ergolift::sim {
+namespace {
+
+std::string num(double x) {
+  if (!std::isfinite(x)) return "null";
+  std::ostringstream o;
+  o << std::setprecision(9) << x;
+  return o.str();
+}
+
+std::string quoted(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o + "\"";
+}
+
+constexpr const char* kUsage =
+    "usage: ergolift-sim [--scenario FILE] [--motion lift|updown|FILE] [--out DIR] [--json]\n"
+    "                    [--duration S] [--shoe-noise N,NM] [--seed K]\n"
+    "                    [--robot-heights LOW,HIGH] [--human-heights LOW,HIGH]\n"
+    "                    [--advancement-gain K] [--human-weld-timeconst S]\n"
+    "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
+    "  kinematically driven person; writes DIR/log.csv and DIR/report.json (default DIR:\n"
+    "  sim_out). --json prints the report on stdout. Exit status 1 when the lift fails\n"
+    "  (robot falls, box drops, QP fails persistently), 2 on bad input.\n";
+
+// Writes `text` to `path` through a temporary file in the same folder.
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream o(tmp, std::ios::binary);
+    if (!o) throw std::runtime_error(tmp.string() + ": cannot write");
+    o << text;
+    if (!o.flush()) throw std::runtime_error(tmp.string() + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+std::string report_json(const SimReport& r) {
+  std::ostringstream o;
+  const char* axes[] = {"x", "y", "z"};
+  o << "{\n  \"motion\": " << quoted(r.motion) << ",\n  \"duration\": " << num(r.duration)
+    << ",\n  \"ticks\": " << r.ticks << ",\n  \"failed\": " << (r.failed ? "true" : "false")
+    << ",\n  \"failure\": " << quoted(r.failure) << ",\n  \"box_position_error\": {";
+  for (int a = 0; a < 3; ++a)
+    o << (a ? ", " : "") << "\"" << axes[a] << "\": {\"max\": " << num(r.position_error[a].max)
+      << ", \"rms\": " << num(r.position_error[a].rms) << "}";
+  o << "},\n  \"box_orientation_error\": {\"max\": " << num(r.orientation_error.max)
+    << ", \"rms\": " << num(r.orientation_error.rms) << "},\n"
+    << "  \"grasp_compression_min\": " << num(r.compression_min) << ",\n"
+    << "  \"robot_grasp_compression_min\": " << num(r.compression_min_robot) << ",\n"
+    << "  \"planned_grasp_compression_min\": " << num(r.planned_compression_min) << ",\n"
+    << "  \"robot_cop_margin_min\": " << num(r.cop_margin_min) << ",\n"
+    << "  \"robot_torque_ratio_max\": " << num(r.torque_ratio_max) << ",\n"
+    << "  \"torque_limit_exceeded\": " << (r.torque_limit_exceeded ? "true" : "false") << ",\n"
+    << "  \"psi\": {\"min\": " << num(r.psi_min) << ", \"max\": " << num(r.psi_max) << "},\n"
+    << "  \"human_torque_rms\": {\"with_robot\": " << num(r.human_torque_rms)
+    << ", \"carrying_alone\": " << num(r.human_torque_rms_alone)
+    << ", \"reduction_percent\": " << num(r.human_torque_reduction) << "},\n"
+    << "  \"qp_failed_ticks\": " << r.qp_failed_ticks << ",\n"
+    << "  \"tick_compute_ms\": {\"p50\": " << num(r.tick_ms_p50) << ", \"p99\": " << num(r.tick_ms_p99)
+    << ", \"max\": " << num(r.tick_ms_max) << "},\n"
+    << "  \"scene\": {\"robot_hand_height\": [" << num(r.robot_hand_height[0]) << ", "
+    << num(r.robot_hand_height[1]) << "], \"human_hand_height\": [" << num(r.human_hand_height[0])
+    << ", " << num(r.human_hand_height[1]) << "]},\n"
+    << "  \"advancement_gain\": " << num(r.advancement_gain) << ",\n"
+    << "  \"wall_time\": " << num(r.wall_time) << "\n}\n";
+  return o.str();
+}
+
+std::string log_csv(const SimReport& r, const std::vector<SimSample>& log) {
+  std::ostringstream o;
+  o << std::setprecision(9);
+  o << "time,p_object_x,p_object_y,p_object_z,p_object_des_x,p_object_des_y,p_object_des_z,"
+       "error_x,error_y,error_z,orientation_error,psi,compression_min,robot_com_x,robot_com_y,"
+       "robot_com_z,robot_cop_x,robot_cop_y,cop_margin,human_torque_norm,human_torque_norm_alone,tick_status,tick_ms";
+  const char* comps[] = {"fx", "fy", "fz", "nx", "ny", "nz"};
+  for (const auto& c : r.contact_names)
+    for (const char* k : comps) o << "," << c << "_" << k;
+  o << "\n";
+  for (const auto& s : log) {
+    o << s.time;
+    for (double v : s.p_object) o << "," << v;
+    for (double v : s.p_object_des) o << "," << v;
+    for (double v : s.error) o << "," << v;
+    o << "," << s.orientation_error << "," << s.psi << "," << s.compression_min;
+    for (double v : s.robot_com) o << "," << v;
+    o << "," << s.robot_cop[0] << "," << s.robot_cop[1] << "," << s.cop_margin << "," << s.human_torque_norm << "," << s.human_torque_norm_alone
+      << "," << s.tick_status << "," << s.tick_ms;
+    for (double v : s.wrenches) o << "," << v;
+    o << "\n";
+  }
+  return o.str();
+}
+
+int run_sim(int argc, char** argv) {
+  SimOptions opt;
+#ifdef ERGOLIFT_DEFAULT_SCENARIO
+  opt.scenario = ERGOLIFT_DEFAULT_SCENARIO;
+#endif
+  std::string out_dir = "sim_out";
+  bool json = false;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw codegen::InputError(a + ": missing value");
+        return argv[++i];
+      };
+      auto number = [&](const std::string& v) {
+        std::size_t used = 0;
+        double x = 0;
+        try {
+          x = std::stod(v, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != v.size() || !std::isfinite(x)) throw codegen::InputError(a + ": '" + v + "' is not a number");
+        return x;
+      };
+      if (a == "--help" || a == "-h") {
+        std::cout << kUsage;
+        return 0;
+      } else if (a == "--scenario") {
+        opt.scenario = value();
+      } else if (a == "--motion") {
+        opt.motion = value();
+      } else if (a == "--out") {
+        out_dir = value();
+      } else if (a == "--json") {
+        json = true;
+      } else if (a == "--duration") {
+        opt.duration = number(value());
+        if (!(opt.duration > 0)) throw codegen::InputError("--duration: must be positive");
+      } else if (a == "--robot-heights" || a == "--human-heights") {
+        const std::string v = value();
+        const auto comma = v.find(',');
+        if (comma == std::string::npos) throw codegen::InputError(a + ": expected LOW,HIGH");
+        double* h = a == "--robot-heights" ? opt.robot_heights : opt.human_heights;
+        h[0] = number(v.substr(0, comma));
+        h[1] = number(v.substr(comma + 1));
+        if (!(h[0] > 0 && h[1] > h[0])) throw codegen::InputError(a + ": expected 0 < LOW < HIGH");
+      } else if (a == "--advancement-gain") {
+        opt.advancement_gain = number(value());
+        if (opt.advancement_gain < 0) throw codegen::InputError("--advancement-gain: must not be negative");
+      } else if (a == "--human-weld-timeconst") {
+        opt.human_weld_timeconst = number(value());
+        if (!(opt.human_weld_timeconst >= 0.002))
+          throw codegen::InputError("--human-weld-timeconst: must be at least 0.002 s (two steps)");
+      } else if (a == "--seed") {
+        opt.seed = static_cast<unsigned>(number(value()));
+      } else if (a == "--shoe-noise") {
+        const std::string v = value();
+        const auto comma = v.find(',');
+        if (comma == std::string::npos) throw codegen::InputError("--shoe-noise: expected N,NM");
+        opt.shoe_force_noise = number(v.substr(0, comma));
+        opt.shoe_moment_noise = number(v.substr(comma + 1));
+        if (opt.shoe_force_noise < 0 || opt.shoe_moment_noise < 0)
+          throw codegen::InputError("--shoe-noise: must not be negative");
+      } else {
+        throw codegen::InputError("unknown argument '" + a + "' (see --help)");
+      }
+    }
+    if (opt.scenario.empty()) throw codegen::InputError("--scenario: no scenario file given");
+    if (opt.motion != "lift" && opt.motion != "updown" && !std::filesystem::exists(opt.motion))
+      throw codegen::InputError("--motion: '" + opt.motion + "' is neither lift, updown nor a file");
+    std::vector<SimSample> log;
+    const bool tty = isatty(fileno(stderr));
+    const SimReport r = run_paper_simulation(opt, &log, [&](double t, double d, const SimSample& s) {
+      if (!tty && std::fmod(t, 1.0) > 1e-9) return;
+      std::fprintf(stderr, "%ssim t = %5.2f / %.2f s  box error [%+.3f %+.3f %+.3f] m  psi %.3f%s",
+                   tty ? "\r" : "", t, d, s.error[0], s.error[1], s.error[2], s.psi, tty ? "" : "\n");
+    });
+    if (tty) std::fprintf(stderr, "\n");
+    std::filesystem::create_directories(out_dir);
+    write_file(std::filesystem::path(out_dir) / "log.csv", log_csv(r, log));
+    const std::string report = report_json(r);
+    write_file(std::filesystem::path(out_dir) / "report.json", report);
+    if (json) std::cout << report;
+    if (r.failed) {
+      std::fprintf(stderr, "ergolift-sim: the lift failed: %s\n", r.failure.c_str());
+      return 1;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ergolift-sim: %s\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace ergolift::sim

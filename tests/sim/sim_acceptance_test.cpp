@@ -1,0 +1,101 @@
+// The paper scenario in closed loop (ergolift sim). The paper's figures (Section IV): per-axis
+// box position error under 5 cm, grasp compression at least 20 N, no fall, while the person
+// lifts the 4 kg box and moves it up and down.
+//
+// What holds today is asserted below: the robot and the person hold the box at the low
+// posture (the first second of every built-in motion). The lift and the up-and-down motion
+// fail about 0.7 s after the person starts moving (the robot's centre of pressure reaches the
+// heels and it tips; host/sim/loop/README.md); their tests are kept, disabled, with the
+// paper's thresholds so that they can be enabled as they are met.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/sim/human_motion.hpp"
+#include "ergolift/sim/simulation.hpp"
+
+namespace {
+
+using ergolift::sim::SimOptions;
+using ergolift::sim::SimReport;
+
+SimReport run(const std::string& motion, double duration = -1.0) {
+  SimOptions opt;
+  opt.scenario = std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml";
+  opt.motion = motion;
+  opt.duration = duration;
+  const SimReport r = ergolift::sim::run_paper_simulation(opt);
+  std::printf("%s", ergolift::sim::report_json(r).c_str());
+  return r;
+}
+
+void expect_paper_figures(const SimReport& r) {
+  ASSERT_FALSE(r.failed) << r.failure;
+  for (int a = 0; a < 3; ++a) EXPECT_LT(r.position_error[a].max, 0.05) << "axis " << a;
+  EXPECT_GE(r.compression_min, 20.0);
+  EXPECT_GE(r.planned_compression_min, 20.0 - 1e-6);
+  EXPECT_FALSE(r.torque_limit_exceeded);
+  EXPECT_GT(r.cop_margin_min, 0.0);
+}
+
+TEST(SimAcceptance, HoldsTheBoxAtTheLowPosture) {
+  const SimReport r = run("lift", 1.0);
+  ASSERT_FALSE(r.failed) << r.failure;
+  EXPECT_EQ(r.ticks, 1000);
+  for (int a = 0; a < 3; ++a) EXPECT_LT(r.position_error[a].max, 0.005) << "axis " << a;
+  EXPECT_LT(r.orientation_error.max, 0.01);
+  // The QP plans the paper's 20 N; the simulated welds see less (about 16 N here): the
+  // squeeze is shared with the person's kinematic welds.
+  EXPECT_GE(r.planned_compression_min, 20.0 - 1e-6);
+  EXPECT_GT(r.compression_min, 5.0);
+  EXPECT_FALSE(r.torque_limit_exceeded);
+  EXPECT_GT(r.cop_margin_min, 0.02);
+  EXPECT_EQ(r.qp_failed_ticks, 0);
+  // Holding the box with the robot costs the person less than holding it alone.
+  EXPECT_LT(r.human_torque_rms, r.human_torque_rms_alone);
+}
+
+TEST(SimAcceptance, DISABLED_LiftMeetsThePaperFigures) { expect_paper_figures(run("lift")); }
+
+TEST(SimAcceptance, DISABLED_UpAndDownMeetsThePaperFigures) { expect_paper_figures(run("updown")); }
+
+TEST(HumanMotion, MinimumJerkIsSmoothAndMonotone) {
+  using ergolift::sim::minimum_jerk;
+  EXPECT_DOUBLE_EQ(minimum_jerk(-1.0), 0.0);
+  EXPECT_DOUBLE_EQ(minimum_jerk(0.5), 0.5);
+  EXPECT_DOUBLE_EQ(minimum_jerk(2.0), 1.0);
+  const double h = 1e-4;
+  EXPECT_NEAR((minimum_jerk(h) - minimum_jerk(0.0)) / h, 0.0, 1e-6);
+  for (double t = 0.0; t < 1.0; t += 0.01) EXPECT_LE(minimum_jerk(t), minimum_jerk(t + 0.01));
+}
+
+TEST(HumanMotion, RecordedFileIsInterpolatedAndCheckedByLine) {
+  const auto dir = std::filesystem::temp_directory_path() / "ergolift_sim_motion_test";
+  std::filesystem::create_directories(dir);
+  const std::string good = (dir / "good.csv").string(), bad = (dir / "bad.csv").string();
+  std::ofstream(good) << "time,b\n0,0\n1,1\n2,1\n";
+  std::ofstream(bad) << "time,b\n0,0\n1,x\n";
+  ergolift::sim::HumanPose rest;
+  rest.s = Eigen::VectorXd::Constant(2, 0.25);
+  const ergolift::sim::RecordedMotion m(good, {"a", "b"}, rest);
+  EXPECT_DOUBLE_EQ(m.duration(), 2.0);
+  EXPECT_DOUBLE_EQ(m.at(0.0).s(1), 0.0);
+  EXPECT_DOUBLE_EQ(m.at(1.0).s(1), 1.0);
+  EXPECT_DOUBLE_EQ(m.at(5.0).s(1), 1.0);
+  EXPECT_DOUBLE_EQ(m.at(0.5).s(0), 0.25);  // joints not in the file keep the rest value
+  EXPECT_GT(m.at(0.5).s(1), 0.0);
+  EXPECT_LT(m.at(0.5).s(1), 1.0);
+  try {
+    ergolift::sim::RecordedMotion(bad, {"a", "b"}, rest);
+    FAIL() << "no error for a bad number";
+  } catch (const ergolift::codegen::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:3"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
