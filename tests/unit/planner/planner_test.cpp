@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -245,6 +246,10 @@ TEST(PlannerPaper, OptimisesThePersonsTorques) {
     const planner::PostureResult start =
         s.planner.feasible_point(h, k ? s.postures[k - 1].result.x : s.planner.nominal_start());
     if (start.feasible) EXPECT_LT(p.result.cost, start.cost) << "height " << h;
+    std::printf("height %.3f m: |tau_human| optimum %.2f, stoop %.2f, alone %.2f N m; cost optimum "
+                "%.1f, feasible start %.1f\n",
+                h, p.result.torque_norm_human, stoop.torque_norm_human,
+                holding_alone_torque_norm(s.scenario, p), p.result.cost, start.cost);
   }
 }
 

@@ -62,6 +62,7 @@ struct PostureResult {
   double cost = 0.0;        // 1/2 sum w |tau|^2
   double torque_norm_robot = 0.0, torque_norm_human = 0.0;  // |tau| (N m)
   Residual residual;        // the worst constraint residual
+  Residual residual_geometric;  // the worst of the poses and joint limits (m, rad)
   int evaluations = 0;
   double seconds = 0.0;
 };
@@ -169,6 +170,10 @@ class PosturePlanner {
       std::ostringstream m;
       m << "height " << height << " m: infeasible: " << r.residual.constraint << " violated by "
         << r.residual.value << " " << r.residual.unit;
+      if (r.residual_geometric.value > settings_.tolerance &&
+          r.residual_geometric.constraint != r.residual.constraint)
+        m << ", " << r.residual_geometric.constraint << " off by " << r.residual_geometric.value
+          << " " << r.residual_geometric.unit;
       r.message = m.str();
     }
     r.evaluations = evaluations_;
@@ -200,15 +205,25 @@ class PosturePlanner {
   Residual check(const Eigen::VectorXd& x) {
     evaluate(x.data());
     Residual worst;
+    worst_geometric_ = Residual{};
     auto consider = [&](double v, const std::string& name, const char* unit) {
       if (v > worst.value) worst = Residual{v, name, unit};
+      const std::string u(unit);
+      if ((u == "m" || u == "rad") && v > worst_geometric_.value) worst_geometric_ = Residual{v, name, unit};
     };
+    static const char* const cone_rows[19] = {
+        "friction in x", "friction in x", "friction in y", "friction in y",
+        "centre of pressure in y", "centre of pressure in y", "centre of pressure in x",
+        "centre of pressure in x", "yaw torque (min)", "yaw torque (min)", "yaw torque (min)",
+        "yaw torque (min)", "yaw torque (max)", "yaw torque (max)", "yaw torque (max)",
+        "yaw torque (max)", "minimum normal force", "torsional friction",
+        "torsional friction"};
     for (std::size_t k = 0; k < eq_rows_.size(); ++k)
       consider(std::abs(ceq_(k)) * eq_rows_[k].scale, eq_rows_[k].name, eq_rows_[k].unit);
     for (int i = 0; i < nc; ++i)
       for (int k = 0; k < 19; ++k)
         consider(cin_(19 * i + k) * w_scale,
-                 std::string(S::contact_names[i]) + " contact wrench cone row " + std::to_string(k),
+                 std::string(S::contact_names[i]) + " contact wrench cone (" + cone_rows[k] + ")",
                  "N");
     for (int j = 0; j < n_torques; ++j) {
       const bool robot = j < Robot::n_joints;
@@ -620,6 +635,7 @@ class PosturePlanner {
 
   void finish(PostureResult& r) {
     r.residual = check(r.x);
+    r.residual_geometric = worst_geometric_;
     r.cost = cost_ / cost_scale;
     r.torque_norm_robot = QR_.tail(Robot::n_joints).norm();
     r.torque_norm_human = QH_.tail(Human::n_joints).norm();
@@ -640,6 +656,7 @@ class PosturePlanner {
   Eigen::Vector3d p_nominal_[2];
   double height_ = 0.0;
   std::vector<Row> eq_rows_;
+  Residual worst_geometric_;
 
   bool cached_ = false;
   Eigen::VectorXd x_cache_;
