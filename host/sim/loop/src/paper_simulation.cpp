@@ -289,7 +289,15 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
     const auto tau_h = hd.solve(nu_dot, w_hands, w_feet);
     Eigen::VectorXd w_feet_alone;
     const auto tau_h_alone = hd.solve(nu_dot, w_alone, w_feet_alone);
-    world.set_human_hands(X_hands);
+    if (opt.keep_hand_orientation) {
+      // The person's wrists keep the box's orientation: the grips move with the hand frames'
+      // positions and keep their initial orientations.
+      std::vector<Eigen::Isometry3d> X_grips = X_hands;
+      for (std::size_t i = 0; i < X_grips.size(); ++i) X_grips[i].linear() = init.X_I_human_hand[i].linear();
+      world.set_human_hands(X_grips);
+    } else {
+      world.set_human_hands(X_hands);
+    }
 
     fill_inputs(t);
     for (int i = 0; i < w_feet.size(); ++i)

@@ -33,7 +33,7 @@ constexpr const char* kUsage =
     "usage: ergolift-sim [--scenario FILE] [--motion lift|updown|FILE] [--out DIR] [--json]\n"
     "                    [--duration S] [--shoe-noise N,NM] [--seed K]\n"
     "                    [--robot-heights LOW,HIGH] [--human-heights LOW,HIGH]\n"
-    "                    [--advancement-gain K] [--human-weld-timeconst S]\n"
+    "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
     "  kinematically driven person; writes DIR/log.csv and DIR/report.json (default DIR:\n"
     "  sim_out). --json prints the report on stdout. Exit status 1 when the lift fails\n"
@@ -164,6 +164,8 @@ int run_sim(int argc, char** argv) {
         opt.human_weld_timeconst = number(value());
         if (!(opt.human_weld_timeconst >= 0.002))
           throw codegen::InputError("--human-weld-timeconst: must be at least 0.002 s (two steps)");
+      } else if (a == "--rotating-grips") {
+        opt.keep_hand_orientation = false;
       } else if (a == "--seed") {
         opt.seed = static_cast<unsigned>(number(value()));
       } else if (a == "--shoe-noise") {

@@ -42,6 +42,9 @@ struct SimOptions {
   double advancement_gain = -1.0;
   // World (world.hpp): time constant of the person's grasp welds.
   double human_weld_timeconst = 0.01;  // s
+  // The person's grips (mocap bodies) follow the hand frames' positions and keep their
+  // initial orientations (the wrists keep the box level), or follow the hand frames fully.
+  bool keep_hand_orientation = true;
   int log_every = 10;               // ticks between log rows
   // Failure thresholds.
   double fall_height_ratio = 0.8;   // fall: root height below this fraction of its start
