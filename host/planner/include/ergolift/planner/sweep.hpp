@@ -78,6 +78,19 @@ std::vector<Posture> sweep(PosturePlanner<S>& planner, const std::vector<double>
     } else {
       r = planner.solve(heights[k], k ? &out[k - 1].result.x : nullptr);
     }
+    // The problem is not convex: a warm start can settle in a worse local optimum than a
+    // start from the nominal posture. Keep the better of the two.
+    if (k > 0) {
+      PostureResult cold = planner.solve(heights[k], nullptr);
+      cold.seconds += r.seconds;
+      cold.evaluations += r.evaluations;
+      if (cold.feasible && (!r.feasible || cold.cost < r.cost)) {
+        r = std::move(cold);
+      } else {
+        r.seconds = cold.seconds;
+        r.evaluations = cold.evaluations;
+      }
+    }
     out.push_back(decode(planner, r));
     if (progress) progress(static_cast<int>(k), r);
     if (!r.feasible) break;
