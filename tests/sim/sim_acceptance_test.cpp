@@ -59,6 +59,10 @@ TEST(SimAcceptance, HoldsTheBoxAtTheLowPosture) {
   EXPECT_LT(r.human_torque_rms, r.human_torque_rms_alone);
 }
 
+// Disabled until the closed loop keeps the robot upright: in both motions the robot's centre
+// of pressure reaches its heels about 0.6 s after the person's hands start to rise and the
+// robot tips over (host/sim/loop/README.md has the measured run). These two tests are the
+// paper's acceptance figures; enable them with the fix.
 TEST(SimAcceptance, DISABLED_LiftMeetsThePaperFigures) { expect_paper_figures(run("lift")); }
 
 TEST(SimAcceptance, DISABLED_UpAndDownMeetsThePaperFigures) { expect_paper_figures(run("updown")); }
