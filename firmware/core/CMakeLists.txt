@@ -2,3 +2,10 @@
 add_library(ergolift_core INTERFACE)
 target_include_directories(ergolift_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ergolift_core INTERFACE ergolift_shared Eigen3::Eigen)
+
+# glibc's vector math library: the joint trigonometry of forward kinematics
+# (rbd/joint_trigonometry.hpp) calls it on x86-64 with AVX2.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  find_library(ERGOLIFT_LIBMVEC mvec REQUIRED)
+  target_link_libraries(ergolift_core INTERFACE ${ERGOLIFT_LIBMVEC})
+endif()

@@ -8,6 +8,8 @@
 //   linear  = m * v_B + omega x h_B,
 //   angular = I_B * omega + h_B x v_B   (about B),
 // and subtree inertias are plain sums over bodies.
+#include <array>
+
 #include <Eigen/Core>
 
 #include "ergolift/rbd/model.hpp"
@@ -15,6 +17,15 @@
 #include "ergolift/rbd/types.hpp"
 
 namespace ergolift::rbd::detail {
+
+// Bodies without mass and without rotational inertia: split joints leave such links
+// between their axes, and they contribute nothing to any inertia.
+template <class Model>
+inline constexpr std::array<bool, Model::n_bodies> massless = [] {
+  std::array<bool, Model::n_bodies> out{};
+  for (int b = 0; b < Model::n_bodies; ++b) out[b] = Model::mass[b] == 0.0 && Model::I_C[b] == Sym3{};
+  return out;
+}();
 
 // Mass and first moment of every subtree (enough for gravity and the centre of mass).
 template <class Model>

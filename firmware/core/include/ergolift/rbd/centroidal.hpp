@@ -22,14 +22,13 @@ template <class Model>
   const double m = ws.m_subtree[0];
   const Eigen::Vector3d& h = ws.h_B_subtree[0];
   const Eigen::Vector3d c = h / m;  // p_G - p_B
-  detail::static_for<1, Model::n_bodies>([&](auto body) {
-    constexpr int j = decltype(body)::value;
-    constexpr int col = detail::joint_velocity_index<Model>(j);
+  for (int j = 1; j < Model::n_bodies; ++j) {
+    const int col = detail::joint_velocity_index<Model>(j);
     Eigen::Vector3d linear, angular;
-    detail::subtree_unit_momentum<Model, j>(ws, linear, angular);
+    detail::subtree_unit_momentum(ws, j, linear, angular);
     A_G.template block<3, 1>(0, col) = linear;
     A_G.template block<3, 1>(3, col) = angular - c.cross(linear);
-  });
+  }
   if constexpr (Model::floating_base) {
     // Base columns: [m 1, -skew(h); skew(h) - skew(c) m, I_B + skew(c) skew(h)].
     Eigen::Matrix3d Sc;
@@ -50,15 +49,14 @@ template <class Model>
   detail::update_body_inertias(ws);
   detail::body_velocities(ws, nu);
   Eigen::Vector3d linear = Eigen::Vector3d::Zero(), angular = Eigen::Vector3d::Zero();
-  detail::static_for<0, Model::n_bodies>([&](auto body) {
-    constexpr int b = decltype(body)::value;
-    constexpr double m = Model::mass[b];
+  for (int b = 0; b < Model::n_bodies; ++b) {
+    const double m = Model::mass[b];
     const Eigen::Vector3d& w = ws.omega[b];
     const Eigen::Vector3d& v = ws.v_B[b];
     const Eigen::Vector3d& hb = ws.h_B[b];
     linear += m * v + w.cross(hb);
     angular += ws.I_B[b] * w + hb.cross(v);
-  });
+  }
   const Eigen::Vector3d c = ws.h_B_subtree[0] / ws.m_subtree[0];
   Vector6 h_G;
   h_G.template head<3>() = linear;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "ergolift/rbd/joint_trigonometry.hpp"
 #include "ergolift/rbd/model.hpp"
 #include "ergolift/rbd/model_traits.hpp"
 #include "ergolift/rbd/types.hpp"
@@ -60,6 +61,8 @@ template <class Model>
   ws.p_BBb[0].setZero();
   ws.S_omega[0].setZero();
   ws.S_v[0].setZero();
+  detail::JointTrigonometry<Model::n_joints> trig;
+  detail::joint_trigonometry(q.s, trig);
   detail::static_for<1, Model::n_bodies>([&](auto body) {
     constexpr int b = decltype(body)::value;
     constexpr int p = Model::parent[b];
@@ -78,7 +81,7 @@ template <class Model>
     // The joint axis is fixed in both the joint frame and body b.
     const Eigen::Vector3d a_I = detail::rotate_joint_axis<Model, b>(R_IJ);
     if constexpr (type == JointType::revolute) {
-      ws.R_IB[b] = detail::rotate_about_joint_axis<Model, b>(R_IJ, std::cos(s), std::sin(s));
+      ws.R_IB[b] = detail::rotate_about_joint_axis<Model, b>(R_IJ, trig.cos[b - 1], trig.sin[b - 1]);
       ws.p_IB[b] = p_IJ;
       ws.p_BBb[b] = p_IJ - ws.p_IB[0];
       ws.S_omega[b] = a_I;

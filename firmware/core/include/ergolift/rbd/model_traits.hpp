@@ -34,15 +34,6 @@ inline void static_for_reverse(F&& f) noexcept {
   }
 }
 
-// f(Index<b>{}) for b = body, parent[body], ... while b > 0 (the joints moving `body`).
-template <class Model, int Body, class F>
-inline void static_for_chain(F&& f) noexcept {
-  if constexpr (Body > 0) {
-    f(Index<Body>{});
-    static_for_chain<Model, Model::parent[Body]>(f);
-  }
-}
-
 template <class Model>
 inline constexpr int base_dofs = Model::floating_base ? 6 : 0;
 

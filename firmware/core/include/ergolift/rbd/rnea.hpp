@@ -16,13 +16,6 @@
 #include "ergolift/rbd/velocity_kinematics.hpp"
 
 namespace ergolift::rbd {
-namespace detail {
-
-template <class Model, int b>
-inline constexpr bool is_massless = Model::mass[b] == 0.0 && Model::I_C[b] == Sym3{};
-
-}  // namespace detail
-
 template <class Model>
 [[gnu::flatten]] inline void bias_forces(Workspace<Model>& ws, const Velocity<Model>& nu, Velocity<Model>& h) noexcept {
   detail::update_body_inertias(ws);
@@ -52,7 +45,7 @@ template <class Model>
         ws.a_B[b] = ws.a_B[p] + ws.omega[b].cross(v_J);
       }
     }
-    if constexpr (detail::is_massless<Model, b>) {
+    if constexpr (detail::massless<Model>[b]) {
       ws.f[b].setZero();
       ws.n_B[b].setZero();
     } else {
