@@ -13,7 +13,3 @@ target_link_libraries(ergolift_rbd_allocation_tests PRIVATE ergolift_rbd_checks 
   ergolift_test_heap_counter GTest::gtest_main)
 gtest_discover_tests(ergolift_rbd_allocation_tests)
 
-# Timings (not a test): build target ergolift_rbd_benchmark and run it by hand.
-add_executable(ergolift_rbd_benchmark rbd_benchmark.cpp)
-target_link_libraries(ergolift_rbd_benchmark PRIVATE ergolift_rbd_checks ergolift_core
-  benchmark::benchmark)
