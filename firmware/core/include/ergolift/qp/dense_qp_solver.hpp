@@ -94,6 +94,9 @@ class DenseQpSolver {
     n_ineq_ = n_ineq;
     elimination_.resize(n, n_eq);
     HZ_.setZero(n, n);
+    H_basic_.setZero(n, n);
+    X_basic_.setZero(n, n);
+    HZ_basic_.setZero(n, n);
     H_reduced_.setZero(n, n);
     J_.setZero(n, n);
     R_.setZero(n, n);
@@ -386,9 +389,22 @@ class DenseQpSolver {
   bool reduce(const ProblemType& p) noexcept {
     const int m = m_;
     const auto& Z = elimination_.null_space();
-    HZ_.leftCols(m).noalias() = p.H * Z;
+    // Z = P [X; I] (equality_elimination.hpp): with the columns of H and the rows of Z in
+    // elimination order, HZ = H_basic X + H_free and ZᵀHZ = Xᵀ (HZ)_basic + (HZ)_free,
+    // which skips the products with Z's identity block (for the controller's QP, 18
+    // equalities and 30 free variables, that is 60 % of the flops).
+    const int r = n_ - m;
+    const auto& order = elimination_.variable_order();
+    for (int j = 0; j < r; ++j) {
+      H_basic_.col(j) = p.H.col(order(j));
+      X_basic_.row(j).head(m) = Z.row(order(j));
+    }
+    for (int s = 0; s < m; ++s) HZ_.col(s) = p.H.col(order(r + s));
+    HZ_.leftCols(m).noalias() += H_basic_.leftCols(r) * X_basic_.topLeftCorner(r, m);
     H_reduced_.resize(m, m);
-    H_reduced_.noalias() = Z.transpose() * HZ_.leftCols(m);
+    for (int s = 0; s < m; ++s) H_reduced_.row(s) = HZ_.row(order(r + s)).head(m);
+    for (int j = 0; j < r; ++j) HZ_basic_.row(j).head(m) = HZ_.row(order(j)).head(m);
+    H_reduced_.noalias() += X_basic_.topLeftCorner(r, m).transpose() * HZ_basic_.topLeftCorner(r, m);
     row_.noalias() = p.H * elimination_.particular_solution();
     row_ += p.g;
     g_reduced_.head(m).noalias() = Z.transpose() * row_;
@@ -529,6 +545,9 @@ class DenseQpSolver {
 
   EqualityElimination<N, NEq> elimination_;
   Matrix HZ_;
+  Matrix H_basic_;   // columns of H of the basic variables (first rank(A_eq) columns used)
+  Matrix X_basic_;   // rows of Z of the basic variables
+  Matrix HZ_basic_;  // rows of HZ of the basic variables
   ReducedMatrix H_reduced_;
   Eigen::LLT<ReducedMatrix> llt_;
   Matrix J_;  // top-left m × m used

@@ -49,6 +49,7 @@ class EqualityElimination {
       (void)b_eq;
       (void)rank_tolerance;
       rank_ = 0;
+      for (int i = 0; i < n_; ++i) var_order_(i) = i;
       x_p_.setZero();
       Z_.setIdentity(n_, n_);
       return true;
@@ -163,6 +164,11 @@ class EqualityElimination {
     return x_p_;
   }
   [[nodiscard]] const NullSpaceBasis& null_space() const noexcept { return Z_; }
+  // Variables in elimination order: the first rank() are basic, variable order(rank() + s)
+  // is free and Z's row for it is the unit vector e_s (so Z = P [X; I]).
+  [[nodiscard]] const Eigen::Matrix<int, N, 1>& variable_order() const noexcept {
+    return var_order_;
+  }
 
  private:
   // X.row(j) = (U₂.row(j) − Σ_{i>j} U₁(j,i) X.row(i)) / U₁(j,j), with U₂.row(j)ᵀ = E(r:n, j)
