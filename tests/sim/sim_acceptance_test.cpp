@@ -23,11 +23,12 @@ namespace {
 using ergolift::sim::SimOptions;
 using ergolift::sim::SimReport;
 
-SimReport run(const std::string& motion, double duration = -1.0) {
+SimReport run(const std::string& motion, double duration = -1.0, const std::string& drives = "none") {
   SimOptions opt;
   opt.scenario = std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml";
   opt.motion = motion;
   opt.duration = duration;
+  opt.drives = drives;
   const SimReport r = ergolift::sim::run_paper_simulation(opt);
   std::printf("%s", ergolift::sim::report_json(r).c_str());
   return r;
@@ -63,6 +64,27 @@ TEST(SimAcceptance, HoldsTheBoxAtTheLowPosture) {
 // of pressure reaches its heels about 0.6 s after the person's hands start to rise and the
 // robot tips over (host/sim/loop/README.md has the measured run). These two tests are the
 // paper's acceptance figures; enable them with the fix.
+// The same hold with the robot's joints through the robot computer's CAN stack (DriveMaster,
+// packed CAN FD commands, simulated CiA 402 drives on the in-memory bus): one cycle of
+// feedback delay and the drives' quantisation change the measures only within tolerance.
+TEST(SimAcceptance, TheHoldThroughTheCanStackMatchesTheDirectConnection) {
+  const SimReport direct = run("lift", 1.0, "none");
+  const SimReport can = run("lift", 1.0, "memory");
+  ASSERT_FALSE(direct.failed) << direct.failure;
+  ASSERT_FALSE(can.failed) << can.failure;
+  EXPECT_EQ(can.drives, "memory");
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(can.position_error[a].max, direct.position_error[a].max, 1e-4) << "axis " << a;
+    EXPECT_NEAR(can.position_error[a].rms, direct.position_error[a].rms, 1e-4) << "axis " << a;
+  }
+  EXPECT_NEAR(can.orientation_error.max, direct.orientation_error.max, 1e-3);
+  EXPECT_NEAR(can.cop_margin_min, direct.cop_margin_min, 2e-3);
+  EXPECT_NEAR(can.compression_min, direct.compression_min, 1.0);
+  EXPECT_NEAR(can.torque_ratio_max, direct.torque_ratio_max, 0.05);
+  EXPECT_NEAR(can.human_torque_rms, direct.human_torque_rms, 0.02 * direct.human_torque_rms);
+  EXPECT_EQ(can.qp_failed_ticks, 0);
+}
+
 TEST(SimAcceptance, DISABLED_LiftMeetsThePaperFigures) { expect_paper_figures(run("lift")); }
 
 TEST(SimAcceptance, DISABLED_UpAndDownMeetsThePaperFigures) { expect_paper_figures(run("updown")); }

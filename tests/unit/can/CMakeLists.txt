@@ -4,7 +4,8 @@ add_executable(test_can_protocol
   cia402_test.cpp
   codec_test.cpp
   master_test.cpp
-  simulated_drive_test.cpp)
+  simulated_drive_test.cpp
+  drive_link_test.cpp)
 target_link_libraries(test_can_protocol PRIVATE ergolift_core ergolift_sim_drives
                       ergolift_platform_can ergolift_test_heap_counter GTest::gtest_main)
 target_compile_definitions(test_can_protocol PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})

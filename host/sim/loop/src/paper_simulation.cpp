@@ -11,6 +11,8 @@
 #include "ergolift/codegen/ir_builder.hpp"
 #include "ergolift/codegen/scenario.hpp"
 #include "ergolift/config/standing_scene.hpp"
+#include "ergolift/platform/drives_config.hpp"
+#include "ergolift/sim/drive_link.hpp"
 #include "ergolift/sim/human_motion.hpp"
 #include "ergolift/sim/simulation.hpp"
 #include "ergolift/sim/world.hpp"
@@ -200,6 +202,21 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
   if (controller->configure(params) != control::ControllerStatus::ok)
     throw std::runtime_error(opt.scenario + ": the controller rejected the parameters");
 
+  // The robot's joints: read from and commanded to the world directly, or through the CAN
+  // stack (drive_link.hpp) with the scenario's drives section.
+  std::unique_ptr<DriveLink> link;
+  const std::int64_t period_ns = std::llround(dt * 1e9);
+  std::int64_t can_time0_ns = 0;
+  if (opt.drives == "memory") {
+    const platform::DrivesConfigResult drives = platform::load_drives_config(opt.scenario);
+    if (!drives.ok) throw codegen::InputError(drives.error);
+    link = std::make_unique<DriveLink>(
+        drives.config, std::vector<std::string>(Robot::joint_names.begin(), Robot::joint_names.end()));
+    link->enable(init.s_robot, can_time0_ns, period_ns);
+  } else if (opt.drives != "none") {
+    throw codegen::InputError("--drives: '" + opt.drives + "' is neither none nor memory");
+  }
+
   auto in = std::make_unique<control::ControllerInputs<S>>();
   auto out = std::make_unique<control::ControllerOutputs<S>>();
   std::mt19937 rng(opt.seed);
@@ -215,6 +232,12 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
     Eigen::Matrix3d R;
     Eigen::VectorXd s, nu;
     world.robot_state(p, R, s, nu);
+    if (link) {  // joint positions and velocities as the drives report them
+      for (int j = 0; j < Robot::n_joints; ++j) {
+        s(j) = link->position(static_cast<std::size_t>(j));
+        nu(6 + j) = link->velocity(static_cast<std::size_t>(j));
+      }
+    }
     in->q_robot.p_IB = p;
     in->q_robot.R_IB = R;
     in->q_robot.s = s;
@@ -230,6 +253,7 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
 
   SimReport rep;
   rep.motion = opt.motion;
+  rep.drives = opt.drives;
   rep.advancement_gain = params.advancement_gain;
   {
     auto hands_z = [](const auto& q, auto agent, auto model_tag) {
@@ -299,6 +323,8 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
       world.set_human_hands(X_hands);
     }
 
+    const std::int64_t now_ns = can_time0_ns + k * period_ns;
+    if (link) link->receive(now_ns);
     fill_inputs(t);
     for (int i = 0; i < w_feet.size(); ++i)
       in->shoe_wrenches(i) =
@@ -323,7 +349,19 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
       const double ratio = std::abs(tau(j)) / world.effort_limits()(j);
       rep.torque_ratio_max = std::max(rep.torque_ratio_max, ratio);
     }
-    world.set_robot_torques(tau);
+    if (link) {
+      Eigen::Vector3d p_w;
+      Eigen::Matrix3d R_w;
+      Eigen::VectorXd s_w, nu_w;
+      world.robot_state(p_w, R_w, s_w, nu_w);
+      link->send(tau, now_ns);
+      link->drives(s_w, nu_w.tail(Robot::n_joints), now_ns + period_ns / 10);
+      Eigen::VectorXd applied(tau.size());
+      for (int j = 0; j < tau.size(); ++j) applied(j) = link->applied_torque(static_cast<std::size_t>(j));
+      world.set_robot_torques(applied);
+    } else {
+      world.set_robot_torques(tau);
+    }
     world.step();
 
     // Measures of the state the step started from.

@@ -34,6 +34,7 @@ constexpr const char* kUsage =
     "                    [--duration S] [--shoe-noise N,NM] [--seed K]\n"
     "                    [--robot-heights LOW,HIGH] [--human-heights LOW,HIGH]\n"
     "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
+    "                    [--drives none|memory]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
     "  kinematically driven person; writes DIR/log.csv and DIR/report.json (default DIR:\n"
     "  sim_out). --json prints the report on stdout. Exit status 1 when the lift fails\n"
@@ -56,7 +57,8 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 std::string report_json(const SimReport& r) {
   std::ostringstream o;
   const char* axes[] = {"x", "y", "z"};
-  o << "{\n  \"motion\": " << quoted(r.motion) << ",\n  \"duration\": " << num(r.duration)
+  o << "{\n  \"motion\": " << quoted(r.motion) << ",\n  \"drives\": " << quoted(r.drives)
+    << ",\n  \"duration\": " << num(r.duration)
     << ",\n  \"ticks\": " << r.ticks << ",\n  \"failed\": " << (r.failed ? "true" : "false")
     << ",\n  \"failure\": " << quoted(r.failure) << ",\n  \"box_position_error\": {";
   for (int a = 0; a < 3; ++a)
@@ -164,6 +166,10 @@ int run_sim(int argc, char** argv) {
         opt.human_weld_timeconst = number(value());
         if (!(opt.human_weld_timeconst >= 0.002))
           throw codegen::InputError("--human-weld-timeconst: must be at least 0.002 s (two steps)");
+      } else if (a == "--drives") {
+        opt.drives = value();
+        if (opt.drives != "none" && opt.drives != "memory")
+          throw codegen::InputError("--drives: '" + opt.drives + "' is neither none nor memory");
       } else if (a == "--rotating-grips") {
         opt.keep_hand_orientation = false;
       } else if (a == "--seed") {

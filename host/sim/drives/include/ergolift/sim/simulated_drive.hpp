@@ -101,6 +101,7 @@ class SimulatedDriveGroup {
   void on_frame(const can::Frame& frame, std::int64_t now_ns, SimulatedDrive::Frames& out);
   void tick(std::int64_t now_ns, SimulatedDrive::Frames& out);
   [[nodiscard]] std::vector<SimulatedDrive>& drives() { return drives_; }
+  [[nodiscard]] const std::vector<SimulatedDrive>& drives() const { return drives_; }
 
  private:
   std::vector<SimulatedDrive> drives_;

@@ -45,6 +45,10 @@ struct SimOptions {
   // The person's grips (mocap bodies) follow the hand frames' positions and keep their
   // initial orientations (the wrists keep the box level), or follow the hand frames fully.
   bool keep_hand_orientation = true;
+  // The robot's joints: "none" reads and commands them in the world directly; "memory" goes
+  // through the robot computer's CAN stack and simulated CiA 402 drives on an in-memory bus
+  // (the scenario's drives section; one cycle of feedback delay and the drives' quantisation).
+  std::string drives = "none";
   int log_every = 10;               // ticks between log rows
   // Failure thresholds.
   double fall_height_ratio = 0.8;   // fall: root height below this fraction of its start
@@ -75,6 +79,7 @@ struct AxisStats {
 
 struct SimReport {
   std::string motion;
+  std::string drives;               // none | memory
   double duration = 0.0;            // simulated s
   int ticks = 0;
   bool failed = false;
