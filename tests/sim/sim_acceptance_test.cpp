@@ -3,10 +3,11 @@
 // lifts the 4 kg box and moves it up and down.
 //
 // What holds today is asserted below: the robot and the person hold the box at the low
-// posture (the first second of every built-in motion). The lift and the up-and-down motion
-// fail about 0.7 s after the person starts moving (the robot's centre of pressure reaches the
-// heels and it tips; host/sim/loop/README.md); their tests are kept, disabled, with the
-// paper's thresholds so that they can be enabled as they are met.
+// posture (the first second of every built-in motion), directly and through the CAN stack.
+// The lift and the up-and-down motion fail about 1.3 s after the person starts moving (the
+// robot's centre of pressure reaches its heels 0.6 s in, then it tips;
+// host/sim/loop/README.md); their tests are kept, disabled, with the paper's thresholds so
+// that they can be enabled as they are met.
 #include <gtest/gtest.h>
 
 #include <cstdio>
