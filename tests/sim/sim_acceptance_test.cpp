@@ -11,9 +11,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
+
+#include <unistd.h>
 
 #include "ergolift/codegen/scenario.hpp"
 #include "ergolift/sim/human_motion.hpp"
@@ -84,6 +88,57 @@ TEST(SimAcceptance, TheHoldThroughTheCanStackMatchesTheDirectConnection) {
   EXPECT_NEAR(can.torque_ratio_max, direct.torque_ratio_max, 0.05);
   EXPECT_NEAR(can.human_torque_rms, direct.human_torque_rms, 0.02 * direct.human_torque_rms);
   EXPECT_EQ(can.qp_failed_ticks, 0);
+}
+
+// The report's PNG plots, drawn by gnuplot from log.csv; errors are one line and leave no plot.
+TEST(SimPlots, TheHoldIsPlottedAndErrorsLeaveNoPlot) {
+  namespace fs = std::filesystem;
+  SimOptions opt;
+  opt.scenario = std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml";
+  opt.duration = 0.2;
+  std::vector<ergolift::sim::SimSample> log;
+  const SimReport r = ergolift::sim::run_paper_simulation(opt, &log);
+  const fs::path dir = fs::temp_directory_path() / ("ergolift_plots_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+
+  EXPECT_THROW(
+      {
+        try {
+          ergolift::sim::write_plots(dir.string(), r);
+        } catch (const std::runtime_error& e) {
+          EXPECT_NE(std::string(e.what()).find("log.csv: no log to plot"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::runtime_error);
+
+  std::ofstream(dir / "log.csv") << ergolift::sim::log_csv(r, log);
+  const std::vector<std::string> made = ergolift::sim::write_plots(dir.string(), r);
+  ASSERT_EQ(made.size(), 5u);
+  for (const auto& f : made) {
+    std::ifstream png(f, std::ios::binary);
+    char magic[8] = {};
+    png.read(magic, 8);
+    EXPECT_EQ(std::string(magic, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << f;
+    EXPECT_GT(fs::file_size(f), 10000u) << f;
+  }
+  EXPECT_TRUE(fs::exists(dir / "plots.gp"));
+  EXPECT_FALSE(fs::exists(dir / ".plots.tmp"));
+
+  // Without gnuplot on the PATH: a clear error and no plot.
+  for (const auto& f : made) fs::remove(f);
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  ::setenv("PATH", (dir / "empty").string().c_str(), 1);
+  try {
+    ergolift::sim::write_plots(dir.string(), r);
+    ADD_FAILURE() << "expected an error without gnuplot";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot run gnuplot"), std::string::npos) << e.what();
+  }
+  ::setenv("PATH", path.c_str(), 1);
+  for (const auto& f : made) EXPECT_FALSE(fs::exists(f)) << f;
+  fs::remove_all(dir);
 }
 
 TEST(SimAcceptance, DISABLED_LiftMeetsThePaperFigures) { expect_paper_figures(run("lift")); }

@@ -394,7 +394,10 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
     rep.compression_min = std::min(rep.compression_min, smp.compression_min);
     rep.compression_min_robot = rep.compression_min;
     const Eigen::Vector3d com = world.robot_com();
-    for (int a = 0; a < 3; ++a) smp.robot_com[a] = com(a);
+    for (int a = 0; a < 3; ++a) {
+      smp.robot_com[a] = com(a);
+      smp.robot_com_des[a] = out->p_com_des(a);
+    }
     smp.human_torque_norm = tau_h.norm();
     smp.human_torque_norm_alone = tau_h_alone.norm();
     sum_tau2 += tau_h.squaredNorm();

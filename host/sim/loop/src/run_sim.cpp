@@ -34,11 +34,12 @@ constexpr const char* kUsage =
     "                    [--duration S] [--shoe-noise N,NM] [--seed K]\n"
     "                    [--robot-heights LOW,HIGH] [--human-heights LOW,HIGH]\n"
     "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
-    "                    [--drives none|memory]\n"
+    "                    [--drives none|memory] [--no-plots]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
-    "  kinematically driven person; writes DIR/log.csv and DIR/report.json (default DIR:\n"
-    "  sim_out). --json prints the report on stdout. Exit status 1 when the lift fails\n"
-    "  (robot falls, box drops, QP fails persistently), 2 on bad input.\n";
+    "  kinematically driven person; writes DIR/log.csv, DIR/report.json and PNG plots drawn\n"
+    "  by gnuplot (default DIR: sim_out). --json prints the report on stdout. Exit status 1\n"
+    "  when the lift fails (robot falls, box drops, QP fails persistently), 2 on bad input\n"
+    "  or when the plots cannot be made.\n";
 
 // Writes `text` to `path` through a temporary file in the same folder.
 void write_file(const std::filesystem::path& path, const std::string& text) {
@@ -92,7 +93,8 @@ std::string log_csv(const SimReport& r, const std::vector<SimSample>& log) {
   o << std::setprecision(9);
   o << "time,p_object_x,p_object_y,p_object_z,p_object_des_x,p_object_des_y,p_object_des_z,"
        "error_x,error_y,error_z,orientation_error,psi,compression_min,robot_com_x,robot_com_y,"
-       "robot_com_z,robot_cop_x,robot_cop_y,cop_margin,human_torque_norm,human_torque_norm_alone,tick_status,tick_ms";
+       "robot_com_z,robot_com_des_x,robot_com_des_y,robot_com_des_z,robot_cop_x,robot_cop_y,cop_margin,"
+       "human_torque_norm,human_torque_norm_alone,tick_status,tick_ms";
   const char* comps[] = {"fx", "fy", "fz", "nx", "ny", "nz"};
   for (const auto& c : r.contact_names)
     for (const char* k : comps) o << "," << c << "_" << k;
@@ -104,6 +106,7 @@ std::string log_csv(const SimReport& r, const std::vector<SimSample>& log) {
     for (double v : s.error) o << "," << v;
     o << "," << s.orientation_error << "," << s.psi << "," << s.compression_min;
     for (double v : s.robot_com) o << "," << v;
+    for (double v : s.robot_com_des) o << "," << v;
     o << "," << s.robot_cop[0] << "," << s.robot_cop[1] << "," << s.cop_margin << "," << s.human_torque_norm << "," << s.human_torque_norm_alone
       << "," << s.tick_status << "," << s.tick_ms;
     for (double v : s.wrenches) o << "," << v;
@@ -119,6 +122,7 @@ int run_sim(int argc, char** argv) {
 #endif
   std::string out_dir = "sim_out";
   bool json = false;
+  bool plots = true;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
@@ -170,6 +174,8 @@ int run_sim(int argc, char** argv) {
         opt.drives = value();
         if (opt.drives != "none" && opt.drives != "memory")
           throw codegen::InputError("--drives: '" + opt.drives + "' is neither none nor memory");
+      } else if (a == "--no-plots") {
+        plots = false;
       } else if (a == "--rotating-grips") {
         opt.keep_hand_orientation = false;
       } else if (a == "--seed") {
@@ -201,6 +207,7 @@ int run_sim(int argc, char** argv) {
     write_file(std::filesystem::path(out_dir) / "log.csv", log_csv(r, log));
     const std::string report = report_json(r);
     write_file(std::filesystem::path(out_dir) / "report.json", report);
+    if (plots) write_plots(out_dir, r);
     if (json) std::cout << report;
     if (r.failed) {
       std::fprintf(stderr, "ergolift-sim: the lift failed: %s\n", r.failure.c_str());

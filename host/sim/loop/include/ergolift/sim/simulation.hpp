@@ -64,6 +64,7 @@ struct SimSample {
   double psi = 0.0;
   double compression_min = 0.0;    // N, smallest simulated grasp compression
   double robot_com[3]{};
+  double robot_com_des[3]{};             // the controller's CoM reference
   double human_torque_norm = 0.0;        // N m, with the robot
   double human_torque_norm_alone = 0.0;  // N m, carrying the whole box
   double cop_margin = 0.0;               // m
@@ -113,6 +114,13 @@ SimReport run_paper_simulation(const SimOptions& options, std::vector<SimSample>
 
 std::string report_json(const SimReport& r);
 std::string log_csv(const SimReport& r, const std::vector<SimSample>& log);
+
+// PNG plots of DIR/log.csv (written by log_csv), rendered by gnuplot: box_position.png,
+// box_tracking_error.png, contact_wrenches.png, psi_and_com.png, human_torque.png. The
+// script (DIR/plots.gp) stays beside them. gnuplot writes into a temporary folder and the
+// plots are moved into DIR only when every one was made. Throws std::runtime_error with one
+// line (gnuplot missing, its exit status, a missing log) otherwise.
+std::vector<std::string> write_plots(const std::string& dir, const SimReport& r);
 
 // The `ergolift-sim` command line (see --help); returns the exit status.
 int run_sim(int argc, char** argv);
