@@ -1,5 +1,7 @@
 #include "ergolift/codegen/scenario.hpp"
 
+#include "ergolift/yaml/field_reader.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -12,62 +14,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Formats "<file>:<line>: <field>: <message>" so that every error is one line that
-// names the file, the field and the value.
-class Reader {
+// The scenario's field types on top of the shared one-line errors.
+class Reader : public yaml::FieldReader<InputError> {
  public:
-  explicit Reader(std::string path) : path_(std::move(path)) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
-                         const std::string& message) const {
-    std::ostringstream out;
-    out << path_;
-    if (node.IsDefined() && node.Mark().line >= 0) out << ":" << node.Mark().line + 1;
-    out << ": " << field << ": " << message;
-    throw InputError(out.str());
-  }
-
-  // Rejects every key of a map that is not in `allowed`.
-  void only_keys(const YAML::Node& node, const std::string& field,
-                 std::initializer_list<const char*> allowed) const {
-    if (!node.IsMap()) fail(node, field, "expected a map");
-    for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
-      bool known = false;
-      for (const char* a : allowed) known = known || key == a;
-      if (!known) fail(kv.first, field, "unknown key '" + key + "'");
-    }
-  }
-
-  YAML::Node required(const YAML::Node& node, const std::string& field,
-                      const char* key) const {
-    YAML::Node child = node[key];
-    if (!child.IsDefined() || child.IsNull())
-      fail(node, field, std::string("missing required key '") + key + "'");
-    return child;
-  }
-
-  std::string string(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a string");
-    std::string value = node.as<std::string>();
-    if (value.empty()) fail(node, field, "empty string");
-    return value;
-  }
-
-  double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a number");
-    double value = 0.0;
-    if (!YAML::convert<double>::decode(node, value) || !std::isfinite(value))
-      fail(node, field, "not a finite number ('" + node.Scalar() + "')");
-    return value;
-  }
-
-  bool boolean(const YAML::Node& node, const std::string& field) const {
-    bool value = false;
-    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
-      fail(node, field, "expected true or false");
-    return value;
-  }
+  using FieldReader::FieldReader;
 
   std::vector<double> numbers(const YAML::Node& node, const std::string& field) const {
     std::vector<double> values;
@@ -103,17 +53,13 @@ class Reader {
     std::set<std::string> seen;
     for (std::size_t i = 0; i < node.size(); ++i) {
       const std::string item = field + "[" + std::to_string(i) + "]";
-      std::string name = string(node[i], item);
+      std::string name = text(node[i], item);
       if (!seen.insert(name).second) fail(node[i], item, "duplicate name '" + name + "'");
       out.push_back(std::move(name));
     }
     return out;
   }
 
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
 };
 
 AgentSpec read_agent(const Reader& r, const YAML::Node& node, const std::string& name,
@@ -125,11 +71,11 @@ AgentSpec read_agent(const Reader& r, const YAML::Node& node, const std::string&
   AgentSpec agent;
   agent.name = name;
   const YAML::Node urdf = r.required(node, field, "urdf");
-  const fs::path urdf_path = r.string(urdf, field + ".urdf");
+  const fs::path urdf_path = r.text(urdf, field + ".urdf");
   agent.urdf = (urdf_path.is_absolute() ? urdf_path : folder / urdf_path).lexically_normal();
   if (!fs::is_regular_file(agent.urdf))
     r.fail(urdf, field + ".urdf", "no such file '" + agent.urdf + "'");
-  agent.base = r.string(r.required(node, field, "base"), field + ".base");
+  agent.base = r.text(r.required(node, field, "base"), field + ".base");
   if (node["floating_base"])
     agent.floating_base = r.boolean(node["floating_base"], field + ".floating_base");
   if (node["driven_joints"])
@@ -152,8 +98,8 @@ AgentSpec read_agent(const Reader& r, const YAML::Node& node, const std::string&
       const std::string f = field + ".frames[" + std::to_string(i) + "]";
       r.only_keys(frames[i], f, {"name", "link", "xyz", "rpy"});
       ExtraFrame frame;
-      frame.name = r.string(r.required(frames[i], f, "name"), f + ".name");
-      frame.link = r.string(r.required(frames[i], f, "link"), f + ".link");
+      frame.name = r.text(r.required(frames[i], f, "name"), f + ".name");
+      frame.link = r.text(r.required(frames[i], f, "link"), f + ".link");
       if (frames[i]["xyz"]) frame.xyz = r.vector3(frames[i]["xyz"], f + ".xyz");
       if (frames[i]["rpy"]) frame.rpy = r.vector3(frames[i]["rpy"], f + ".rpy");
       agent.frames.push_back(frame);
@@ -173,9 +119,9 @@ Contact read_contact(const Reader& r, const YAML::Node& node, const std::string&
               {"name", "type", "agent", "frame", "object", "friction", "torsional_friction",
                "min_normal_force", "sole", "normal"});
   Contact c;
-  c.name = r.string(r.required(node, field, "name"), field + ".name");
+  c.name = r.text(r.required(node, field, "name"), field + ".name");
   const YAML::Node type = r.required(node, field, "type");
-  const std::string kind = r.string(type, field + ".type");
+  const std::string kind = r.text(type, field + ".type");
   if (kind == "foot") {
     c.kind = ContactKind::foot;
   } else if (kind == "grasp") {
@@ -185,23 +131,23 @@ Contact read_contact(const Reader& r, const YAML::Node& node, const std::string&
     r.fail(type, field + ".type", "expected foot or grasp, got '" + kind + "'");
   }
   const YAML::Node agent = r.required(node, field, "agent");
-  c.agent = r.string(agent, field + ".agent");
+  c.agent = r.text(agent, field + ".agent");
   if (!scenario.find_agent(c.agent))
     r.fail(agent, field + ".agent", "no agent named '" + c.agent + "'");
   if (c.agent == "object") r.fail(agent, field + ".agent", "the robot or the human touches");
-  c.frame = r.string(r.required(node, field, "frame"), field + ".frame");
+  c.frame = r.text(r.required(node, field, "frame"), field + ".frame");
   if (c.kind == ContactKind::grasp) {
     const YAML::Node object = r.required(node, field, "object");
     r.only_keys(object, field + ".object", {"agent", "frame"});
     const YAML::Node other = r.required(object, field + ".object", "agent");
-    c.other_agent = r.string(other, field + ".object.agent");
+    c.other_agent = r.text(other, field + ".object.agent");
     if (!scenario.find_agent(c.other_agent))
       r.fail(other, field + ".object.agent", "no agent named '" + c.other_agent + "'");
     if (c.other_agent != "object")
       r.fail(other, field + ".object.agent",
              "a grasp holds the object ('" + c.other_agent + "')");
     c.other_frame =
-        r.string(r.required(object, field + ".object", "frame"), field + ".object.frame");
+        r.text(r.required(object, field + ".object", "frame"), field + ".object.frame");
   } else if (node["object"]) {
     r.fail(node["object"], field + ".object", "a foot contact touches the ground");
   }
@@ -287,7 +233,7 @@ Scenario load_scenario(const std::string& path) {
 
   Scenario s;
   s.path = path;
-  s.name = root["name"] ? r.string(root["name"], "name") : fs::path(path).stem().string();
+  s.name = root["name"] ? r.text(root["name"], "name") : fs::path(path).stem().string();
   for (char ch : s.name)
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
       r.fail(root["name"], "name", "must be a C++ identifier ('" + s.name + "')");

@@ -1,5 +1,7 @@
 #include "ergolift/platform/drives_config.hpp"
 
+#include "ergolift/yaml/field_reader.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -15,46 +17,11 @@ struct Failure {
   std::string message;
 };
 
-class Reader {
+// The drives section's field types on top of the shared one-line errors.
+class Reader : public yaml::FieldReader<Failure> {
  public:
-  explicit Reader(std::string path) : path_(std::move(path)) {}
+  using FieldReader::FieldReader;
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
-                         const std::string& message) const {
-    std::ostringstream out;
-    out << path_;
-    if (node.IsDefined() && node.Mark().line >= 0) out << ":" << node.Mark().line + 1;
-    out << ": " << field << ": " << message;
-    throw Failure{out.str()};
-  }
-  int line(const YAML::Node& node) const { return node.Mark().line + 1; }
-
-  void only_keys(const YAML::Node& node, const std::string& field,
-                 std::initializer_list<const char*> allowed) const {
-    if (!node.IsMap()) fail(node, field, "expected a map");
-    for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
-      bool known = false;
-      for (const char* a : allowed) known = known || key == a;
-      if (!known) fail(kv.first, field, "unknown key '" + key + "'");
-    }
-  }
-  YAML::Node required(const YAML::Node& node, const std::string& field, const char* key) const {
-    YAML::Node child = node[key];
-    if (!child.IsDefined() || child.IsNull())
-      fail(node, field, std::string("missing required key '") + key + "'");
-    return child;
-  }
-  std::string text(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar() || node.Scalar().empty()) fail(node, field, "expected a non-empty string");
-    return node.Scalar();
-  }
-  double number(const YAML::Node& node, const std::string& field) const {
-    double value = 0.0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value))
-      fail(node, field, "expected a finite number, got '" + (node.IsScalar() ? node.Scalar() : std::string("(not a scalar)")) + "'");
-    return value;
-  }
   double positive(const YAML::Node& node, const std::string& field) const {
     const double v = number(node, field);
     if (v <= 0.0) fail(node, field, "must be positive, got '" + node.Scalar() + "'");
@@ -75,15 +42,6 @@ class Reader {
                             std::to_string(hi) + ", got '" + node.Scalar() + "'");
     return static_cast<long long>(v);
   }
-  bool boolean(const YAML::Node& node, const std::string& field) const {
-    bool value = false;
-    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
-      fail(node, field, "expected true or false, got '" + node.Scalar() + "'");
-    return value;
-  }
-
- private:
-  std::string path_;
 };
 
 void read_bus(const Reader& r, const YAML::Node& node, const std::string& field, BusConfig& b) {

@@ -1,0 +1,78 @@
+#pragma once
+// Reading fields of a YAML file so that every error is one line naming the file, the line,
+// the field and the value: "<file>:<line>: <field>: <message>". Each parser derives its
+// reader from FieldReader<Error> and adds its own field types; fail() throws Error{message}.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+#include <utility>
+
+namespace ergolift::yaml {
+
+template <class Error>
+class FieldReader {
+ public:
+  explicit FieldReader(std::string path) : path_(std::move(path)) {}
+
+  [[nodiscard]] const std::string& path() const { return path_; }
+  [[nodiscard]] int line(const YAML::Node& node) const { return node.Mark().line + 1; }
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
+                         const std::string& message) const {
+    std::ostringstream out;
+    out << path_;
+    if (node.IsDefined() && node.Mark().line >= 0) out << ":" << node.Mark().line + 1;
+    out << ": " << field << ": " << message;
+    throw Error{out.str()};
+  }
+
+  // Rejects every key of a map that is not in `allowed`.
+  void only_keys(const YAML::Node& node, const std::string& field,
+                 std::initializer_list<const char*> allowed) const {
+    if (!node.IsMap()) fail(node, field, "expected a map");
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      bool known = false;
+      for (const char* a : allowed) known = known || key == a;
+      if (!known) fail(kv.first, field, "unknown key '" + key + "'");
+    }
+  }
+
+  [[nodiscard]] YAML::Node required(const YAML::Node& node, const std::string& field,
+                                    const char* key) const {
+    YAML::Node child = node[key];
+    if (!child.IsDefined() || child.IsNull())
+      fail(node, field, std::string("missing required key '") + key + "'");
+    return child;
+  }
+
+  // A non-empty scalar.
+  [[nodiscard]] std::string text(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar() || node.Scalar().empty()) fail(node, field, "expected a non-empty string");
+    return node.Scalar();
+  }
+
+  [[nodiscard]] double number(const YAML::Node& node, const std::string& field) const {
+    double value = 0.0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value))
+      fail(node, field, "expected a finite number, got '" +
+                            (node.IsScalar() ? node.Scalar() : std::string("(not a scalar)")) + "'");
+    return value;
+  }
+
+  [[nodiscard]] bool boolean(const YAML::Node& node, const std::string& field) const {
+    bool value = false;
+    if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
+      fail(node, field, "expected true or false, got '" +
+                            (node.IsScalar() ? node.Scalar() : std::string("(not a scalar)")) + "'");
+    return value;
+  }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace ergolift::yaml
