@@ -2,30 +2,16 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "ergolift/codegen/scenario.hpp"
+#include "ergolift/yaml/field_reader.hpp"
 
 namespace ergolift::config {
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const YAML::Node& node, const std::string& field,
-                       const std::string& what) {
-  std::ostringstream out;
-  out << path;
-  if (node.IsDefined() && node.Mark().line >= 0) out << ":" << node.Mark().line + 1;
-  out << ": " << field << ": " << what;
-  throw codegen::InputError(out.str());
-}
-
-double number(const std::string& path, const YAML::Node& node, const std::string& field) {
-  double v = 0.0;
-  if (!node.IsScalar() || !YAML::convert<double>::decode(node, v) || !std::isfinite(v))
-    fail(path, node, field, "not a finite number");
-  return v;
-}
+using Reader = yaml::FieldReader<codegen::InputError>;
 
 }  // namespace
 
@@ -41,25 +27,28 @@ std::vector<ReferencePosture> read_references(const std::string& path,
     out << path << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
     throw codegen::InputError(out.str());
   }
-  if (!root.IsMap()) fail(path, root, "(top level)", "expected a map");
+  const Reader r(path);
+  if (!root.IsMap()) r.fail(root, "(top level)", "expected a map");
   const YAML::Node postures = root["postures"];
   if (!postures || !postures.IsSequence() || postures.size() == 0)
-    fail(path, root, "postures", "missing or empty list");
+    r.fail(root, "postures", "missing or empty list");
   std::vector<ReferencePosture> out;
   for (std::size_t i = 0; i < postures.size(); ++i) {
     const std::string field = "postures[" + std::to_string(i) + "]";
     const YAML::Node p = postures[i];
     ReferencePosture posture;
-    if (p["height"]) posture.height = number(path, p["height"], field + ".height");
-    const YAML::Node joints = p["robot"]["joints"];
-    if (!joints || !joints.IsMap()) fail(path, p, field + ".robot.joints", "missing map");
+    if (!p.IsMap()) r.fail(p, field, "expected a map");
+    if (p["height"]) posture.height = r.number(p["height"], field + ".height");
+    const YAML::Node robot = p["robot"];
+    const YAML::Node joints = robot && robot.IsMap() ? robot["joints"] : YAML::Node();
+    if (!joints || !joints.IsMap()) r.fail(p, field + ".robot.joints", "missing map");
     posture.robot_joints.resize(static_cast<Eigen::Index>(robot_joints.size()));
     for (std::size_t j = 0; j < robot_joints.size(); ++j) {
       const std::string name(robot_joints[j]);
       const YAML::Node v = joints[name];
-      if (!v) fail(path, joints, field + ".robot.joints", "missing joint '" + name + "'");
+      if (!v) r.fail(joints, field + ".robot.joints", "missing joint '" + name + "'");
       posture.robot_joints(static_cast<Eigen::Index>(j)) =
-          number(path, v, field + ".robot.joints." + name);
+          r.number(v, field + ".robot.joints." + name);
     }
     out.push_back(std::move(posture));
   }
