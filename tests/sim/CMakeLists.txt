@@ -3,3 +3,14 @@ add_executable(sim_acceptance_test sim_acceptance_test.cpp)
 target_link_libraries(sim_acceptance_test PRIVATE ergolift_sim_loop GTest::gtest_main)
 target_compile_definitions(sim_acceptance_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
 gtest_discover_tests(sim_acceptance_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The simulator's MCAP log read back by an independent reader: @mcap/core under node, both
+# installed by .ci/setup (npm into ERGOLIFT_NODE_MODULES).
+set(ERGOLIFT_NODE_MODULES "/opt/ergolift/node_modules" CACHE PATH "node modules with @mcap/core")
+find_program(ERGOLIFT_NODE node)
+add_test(NAME sim_mcap.read_back_by_mcap_core
+         COMMAND sh -c "\"$0\" --duration 0.2 --no-plots --out \"$1\" > /dev/null && \"$2\" \"$3\" \"$1\""
+                 $<TARGET_FILE:ergolift-sim> ${CMAKE_CURRENT_BINARY_DIR}/mcap_run ${ERGOLIFT_NODE}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/mcap/read_log.js)
+set_tests_properties(sim_mcap.read_back_by_mcap_core PROPERTIES
+                     ENVIRONMENT NODE_PATH=${ERGOLIFT_NODE_MODULES} TIMEOUT 120)

@@ -36,8 +36,9 @@ constexpr const char* kUsage =
     "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
     "                    [--drives none|memory] [--no-plots]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
-    "  kinematically driven person; writes DIR/log.csv, DIR/report.json and PNG plots drawn\n"
-    "  by gnuplot (default DIR: sim_out). --json prints the report on stdout. Exit status 1\n"
+    "  kinematically driven person; writes DIR/log.csv, DIR/log.mcap (ROS 2 messages),\n"
+    "  DIR/report.json and PNG plots drawn by gnuplot (default DIR: sim_out). --json prints\n"
+    "  the report on stdout. Exit status 1\n"
     "  when the lift fails (robot falls, box drops, QP fails persistently), 2 on bad input\n"
     "  or when the plots cannot be made.\n";
 
@@ -205,6 +206,7 @@ int run_sim(int argc, char** argv) {
     if (tty) std::fprintf(stderr, "\n");
     std::filesystem::create_directories(out_dir);
     write_file(std::filesystem::path(out_dir) / "log.csv", log_csv(r, log));
+    write_file(std::filesystem::path(out_dir) / "log.mcap", log_mcap(r, log));
     const std::string report = report_json(r);
     write_file(std::filesystem::path(out_dir) / "report.json", report);
     if (plots) write_plots(out_dir, r);

@@ -115,6 +115,12 @@ SimReport run_paper_simulation(const SimOptions& options, std::vector<SimSample>
 std::string report_json(const SimReport& r);
 std::string log_csv(const SimReport& r, const std::vector<SimSample>& log);
 
+// The same log as MCAP bytes (mcap_log.cpp), ROS 2 profile, CDR messages: PointStamped for
+// /box/position, /box/position_desired, /box/position_error, /robot/com, /robot/com_desired;
+// Float64 for /box/orientation_error, /controller/psi, /human/torque_norm,
+// /human/torque_norm_alone; WrenchStamped for /contacts/<name>/wrench (the QP's f*).
+std::string log_mcap(const SimReport& r, const std::vector<SimSample>& log);
+
 // PNG plots of DIR/log.csv (written by log_csv), rendered by gnuplot: box_position.png,
 // box_tracking_error.png, contact_wrenches.png, psi_and_com.png, human_torque.png. The
 // script (DIR/plots.gp) stays beside them. gnuplot writes into a temporary folder and the
