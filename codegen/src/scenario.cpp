@@ -216,15 +216,7 @@ double Scenario::parameter(const std::string& key) const {
 
 Scenario load_scenario(const std::string& path) {
   const Reader r(path);
-  if (!fs::is_regular_file(path)) throw InputError(path + ": cannot open the scenario file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    std::ostringstream out;
-    out << path << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
-    throw InputError(out.str());
-  }
+  const YAML::Node root = r.load("scenario file");
   if (!root.IsMap()) r.fail(root, "(top level)", "expected a map");
   // `drives` (the CAN bus plan and per-joint drive scaling) belongs to the robot computer
   // and is read by firmware/platform; the generator only lets it through.

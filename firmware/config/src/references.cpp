@@ -2,9 +2,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <filesystem>
-#include <sstream>
-
 #include "ergolift/codegen/scenario.hpp"
 #include "ergolift/yaml/field_reader.hpp"
 
@@ -17,17 +14,8 @@ using Reader = yaml::FieldReader<codegen::InputError>;
 
 std::vector<ReferencePosture> read_references(const std::string& path,
                                               const std::vector<std::string_view>& robot_joints) {
-  if (!std::filesystem::is_regular_file(path))
-    throw codegen::InputError(path + ": cannot open the references file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    std::ostringstream out;
-    out << path << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
-    throw codegen::InputError(out.str());
-  }
   const Reader r(path);
+  const YAML::Node root = r.load("references file");
   if (!root.IsMap()) r.fail(root, "(top level)", "expected a map");
   const YAML::Node postures = root["postures"];
   if (!postures || !postures.IsSequence() || postures.size() == 0)

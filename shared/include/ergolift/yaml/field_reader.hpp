@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <initializer_list>
 #include <sstream>
 #include <string>
@@ -18,6 +19,19 @@ class FieldReader {
   explicit FieldReader(std::string path) : path_(std::move(path)) {}
 
   [[nodiscard]] const std::string& path() const { return path_; }
+
+  // The file at path() as YAML, or one line: "<file>: cannot open the <what>" or
+  // "<file>:<line>: malformed YAML: <reason>".
+  [[nodiscard]] YAML::Node load(const std::string& what) const {
+    if (!std::filesystem::is_regular_file(path_)) throw Error{path_ + ": cannot open the " + what};
+    try {
+      return YAML::LoadFile(path_);
+    } catch (const YAML::Exception& e) {
+      std::ostringstream out;
+      out << path_ << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
+      throw Error{out.str()};
+    }
+  }
   [[nodiscard]] int line(const YAML::Node& node) const { return node.Mark().line + 1; }
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& field,
