@@ -110,6 +110,11 @@ class DenseQpSolver {
     row_norm_.setZero(n_ineq);
     inverse_row_norm_.setZero(n_ineq);
     state_.setZero(n_ineq + n);
+    kkt_products_.hx.setZero(n);
+    kkt_products_.aeq_t_y.setZero(n);
+    kkt_products_.a_t_y.setZero(n);
+    kkt_products_.aeq_x.setZero(n_eq);
+    kkt_products_.a_x.setZero(n_ineq);
   }
 
   Settings& settings() noexcept { return settings_; }
@@ -278,7 +283,9 @@ class DenseQpSolver {
   [[nodiscard]] static bool valid_bounds(double lo, double hi) noexcept {
     return !std::isnan(lo) && !std::isnan(hi) && lo <= hi && lo != kInfinity && hi != -kInfinity;
   }
-  [[nodiscard]] bool valid(const ProblemType& p) const noexcept {
+  // Also computes the row norms of A, whose finiteness proves A finite (an entry above
+  // ~1e154 in magnitude overflows its row's norm and is rejected too).
+  [[nodiscard]] bool valid(const ProblemType& p) noexcept {
     if (p.H.rows() != n_ || p.H.cols() != n_ || p.g.size() != n_ || p.A_eq.rows() != n_eq_ ||
         p.A_eq.cols() != n_ || p.b_eq.size() != n_eq_ || p.A.rows() != n_ineq_ ||
         p.A.cols() != n_ || p.l.size() != n_ineq_ || p.u.size() != n_ineq_ ||
@@ -286,8 +293,9 @@ class DenseQpSolver {
       return false;
     }
     using detail::all_finite;
-    if (!all_finite(p.H) || !all_finite(p.g) || !all_finite(p.A_eq) || !all_finite(p.b_eq) ||
-        !all_finite(p.A)) {
+    row_norm_ = p.A.rowwise().norm();
+    if (!all_finite(row_norm_) || !all_finite(p.g) || !all_finite(p.A_eq) ||
+        !all_finite(p.b_eq)) {
       return false;
     }
     for (int i = 0; i < n_ineq_; ++i) {
@@ -296,10 +304,20 @@ class DenseQpSolver {
     for (int i = 0; i < n_; ++i) {
       if (!valid_bounds(p.lx(i), p.ux(i))) return false;
     }
-    const double tolerance = 1e-12 * std::max(1.0, p.H.cwiseAbs().maxCoeff());
+    return valid_hessian(p.H);
+  }
+  // H finite and symmetric to 1e-12 of its largest diagonal entry (which bounds every entry
+  // of a positive semidefinite matrix). One pass: a non-finite entry off the diagonal makes
+  // its difference with the mirrored entry Inf or NaN, which fails the comparison.
+  [[nodiscard]] bool valid_hessian(const Eigen::Matrix<double, N, N>& H) const noexcept {
+    if (n_ == 0) return true;
+    const double largest_diagonal = H.diagonal().cwiseAbs().maxCoeff();
+    if (!std::isfinite(largest_diagonal)) return false;
+    const double tolerance = 1e-12 * std::max(1.0, largest_diagonal);
     for (int j = 0; j < n_; ++j) {
+      if (!std::isfinite(H(j, j))) return false;
       for (int i = j + 1; i < n_; ++i) {
-        if (std::abs(p.H(i, j) - p.H(j, i)) > tolerance) return false;
+        if (!(std::abs(H(i, j) - H(j, i)) <= tolerance)) return false;
       }
     }
     return true;
@@ -317,9 +335,11 @@ class DenseQpSolver {
     result.y.setZero();
     result.y_x.setZero();
     result.active_set.clear();
-    // Stationarity residual without the equalities: Hx + g + Aᵀy + y_x.
-    row_.noalias() = p.H * x_;
-    row_ += p.g;
+    // Aᵀy from the active rows only; the stationarity residual without the equalities,
+    // Hx + g + Aᵀy + y_x, gives their multipliers.
+    auto& products = kkt_products_;
+    products.hx.noalias() = p.H * x_;
+    products.a_t_y.setZero();
     for (int k = 0; k < q_; ++k) {
       const int code = active_code_(k);
       const int sigma = active_sigma_(k);
@@ -328,18 +348,21 @@ class DenseQpSolver {
       if (code < n_ineq_) {
         result.y(code) = y;
         result.active_set.rows(code) = sigma > 0 ? active_side::lower : active_side::upper;
-        row_.noalias() += y * p.A.row(code).transpose();
+        products.a_t_y.noalias() += y * p.A.row(code).transpose();
       } else {
         result.y_x(code - n_ineq_) = y;
         result.active_set.bounds(code - n_ineq_) =
             sigma > 0 ? active_side::lower : active_side::upper;
-        row_(code - n_ineq_) += y;
       }
     }
-    row_ = -row_;
+    row_ = -(products.hx + p.g + products.a_t_y + result.y_x);
     elimination_.solve_transposed(row_, result.y_eq);
-    result.objective = p.objective(x_);
-    result.kkt = compute_kkt_residuals(p, result.x, result.y_eq, result.y, result.y_x);
+    products.aeq_t_y.noalias() = p.A_eq.transpose() * result.y_eq;
+    products.aeq_x.noalias() = p.A_eq * x_;
+    products.a_x.noalias() = p.A * x_;
+    result.objective = x_.dot(0.5 * products.hx + p.g);
+    result.kkt =
+        kkt_residuals_from_products(p, result.x, result.y_eq, result.y, result.y_x, products);
     if (status == QpStatus::optimal && !(result.kkt.max() <= settings_.certificate_tolerance)) {
       result.status = QpStatus::numerical_failure;
     }
@@ -430,7 +453,6 @@ class DenseQpSolver {
     m_ = 0;
     state_.setZero();
     if (!valid(p)) return finish(p, result, QpStatus::invalid_input);
-    row_norm_ = p.A.rowwise().norm();
     inverse_row_norm_ = row_norm_.cwiseMax(1e-300).cwiseInverse();
 
     // Step 1: equalities.
@@ -570,6 +592,7 @@ class DenseQpSolver {
   Eigen::Matrix<double, NIneq, 1> row_norm_;
   Eigen::Matrix<double, NIneq, 1> inverse_row_norm_;
   Eigen::Matrix<std::int8_t, detail::add_sizes(NIneq, N), 1> state_;  // side active per code
+  KktProducts<N, NEq, NIneq> kkt_products_;
 };
 
 }  // namespace ergolift::qp

@@ -84,9 +84,9 @@ class EqualityElimination {
           E_.row(k).swap(E_.row(best_row));
           std::swap(var_order_(k), var_order_(best_row));
         }
-        const double pivot = E_(k, k);
+        const double inverse_pivot = 1.0 / E_(k, k);
         for (int c = k + 1; c < m; ++c) {
-          const double f = E_(k, c) / pivot;
+          const double f = E_(k, c) * inverse_pivot;
           E_.col(c) -= f * E_.col(k);
           E_(k, c) = 0.0;
           L_(c, k) = f;

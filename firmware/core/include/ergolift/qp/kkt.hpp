@@ -65,25 +65,27 @@ double inf_norm(const Eigen::MatrixBase<Derived>& v) noexcept {
 
 }  // namespace detail
 
-// Residuals of (x, y_eq, y, y_x) for problem p. Allocation-free for fixed sizes.
+// The matrix-vector products that the residuals need.
 template <int N, int NEq, int NIneq>
-KktResiduals compute_kkt_residuals(const Problem<N, NEq, NIneq>& p,
-                                   const Eigen::Matrix<double, N, 1>& x,
-                                   const Eigen::Matrix<double, NEq, 1>& y_eq,
-                                   const Eigen::Matrix<double, NIneq, 1>& y,
-                                   const Eigen::Matrix<double, N, 1>& y_x) noexcept {
-  KktResiduals k;
-  Eigen::Matrix<double, N, 1> hx;
-  Eigen::Matrix<double, N, 1> aeq_t_y;
-  Eigen::Matrix<double, N, 1> a_t_y;
-  Eigen::Matrix<double, NEq, 1> aeq_x;
-  Eigen::Matrix<double, NIneq, 1> a_x;
-  hx.noalias() = p.H * x;
-  aeq_t_y.noalias() = p.A_eq.transpose() * y_eq;
-  a_t_y.noalias() = p.A.transpose() * y;
-  aeq_x.noalias() = p.A_eq * x;
-  a_x.noalias() = p.A * x;
+struct KktProducts {
+  Eigen::Matrix<double, N, 1> hx;       // H x
+  Eigen::Matrix<double, N, 1> aeq_t_y;  // A_eqᵀ y_eq
+  Eigen::Matrix<double, N, 1> a_t_y;    // Aᵀ y
+  Eigen::Matrix<double, NEq, 1> aeq_x;  // A_eq x
+  Eigen::Matrix<double, NIneq, 1> a_x;  // A x
+};
 
+// Residuals of (x, y_eq, y, y_x) for problem p, from the products (a solver that has some
+// of them already, or can form Aᵀy from its active rows only, saves passes over A and H).
+template <int N, int NEq, int NIneq>
+KktResiduals kkt_residuals_from_products(const Problem<N, NEq, NIneq>& p,
+                                         const Eigen::Matrix<double, N, 1>& x,
+                                         const Eigen::Matrix<double, NEq, 1>& y_eq,
+                                         const Eigen::Matrix<double, NIneq, 1>& y,
+                                         const Eigen::Matrix<double, N, 1>& y_x,
+                                         const KktProducts<N, NEq, NIneq>& products) noexcept {
+  const auto& [hx, aeq_t_y, a_t_y, aeq_x, a_x] = products;
+  KktResiduals k;
   using detail::inf_norm;
   const double stationarity_scale =
       std::max({1.0, inf_norm(hx), inf_norm(p.g), inf_norm(aeq_t_y), inf_norm(a_t_y),
@@ -110,6 +112,23 @@ KktResiduals compute_kkt_residuals(const Problem<N, NEq, NIneq>& p,
     k = KktResiduals{};  // all infinite: NaN never certifies anything
   }
   return k;
+}
+
+// Residuals of (x, y_eq, y, y_x) for problem p, independent of any solver.
+// Allocation-free for fixed sizes.
+template <int N, int NEq, int NIneq>
+KktResiduals compute_kkt_residuals(const Problem<N, NEq, NIneq>& p,
+                                   const Eigen::Matrix<double, N, 1>& x,
+                                   const Eigen::Matrix<double, NEq, 1>& y_eq,
+                                   const Eigen::Matrix<double, NIneq, 1>& y,
+                                   const Eigen::Matrix<double, N, 1>& y_x) noexcept {
+  KktProducts<N, NEq, NIneq> products;
+  products.hx.noalias() = p.H * x;
+  products.aeq_t_y.noalias() = p.A_eq.transpose() * y_eq;
+  products.a_t_y.noalias() = p.A.transpose() * y;
+  products.aeq_x.noalias() = p.A_eq * x;
+  products.a_x.noalias() = p.A * x;
+  return kkt_residuals_from_products(p, x, y_eq, y, y_x, products);
 }
 
 }  // namespace ergolift::qp
