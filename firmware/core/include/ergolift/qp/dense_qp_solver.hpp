@@ -5,9 +5,10 @@
 //
 // Problem (problem.hpp):  minimise ½xᵀHx + gᵀx  s.t.  A_eq x = b_eq,  l ≤ Ax ≤ u,  lx ≤ x ≤ ux.
 //
-// Requirements: H symmetric (checked) and positive definite on the null space of A_eq (in
-// particular: H positive definite). A failed Cholesky factorisation of the reduced Hessian
-// gives invalid_input. All data finite except bounds, which may be ±∞.
+// Requirements: H symmetric (checked, to 1e-12 of its largest diagonal entry) and positive
+// definite on the null space of A_eq (in particular: H positive definite). A failed Cholesky
+// factorisation of the reduced Hessian gives invalid_input. All data finite except bounds,
+// which may be ±∞ (entries of A above ~1e154 in magnitude count as infinite).
 //
 // Method.
 //  1. Eliminate the equalities (equality_elimination.hpp): x = x_p + Z w with Z a basis of
