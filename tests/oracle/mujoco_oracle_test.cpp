@@ -208,7 +208,10 @@ TYPED_TEST(Oracle, DynamicsHaveTheirStructure) {
     const double eE = check::energy_balance_error(q, nu) / mass;
     const double eg = check::gravity_torques_error(q) / mass;
     const double eG = check::centroidal_momentum_error(q, nu) / mass;
+    bool factored = false;
+    const double eL = check::tree_cholesky_error(q, factored);
     worst("M vs Σ JᵀIJ (abs/kg)", eM);
+    worst("M = LᵀL on the tree (rel)", eL);
     min_lambda = std::min(min_lambda, lambda);
     worst("h vs virtual power (abs/kg)", eh);
     worst("h quadratic in ν (abs/kg)", eq);
@@ -222,6 +225,8 @@ TYPED_TEST(Oracle, DynamicsHaveTheirStructure) {
     EXPECT_LT(eE, 1e-8);
     EXPECT_LT(eg, 1e-8);
     EXPECT_LT(eG, 1e-8);
+    EXPECT_LT(eL, 1e-9);
+    EXPECT_TRUE(factored);
   }
   worst.print(K::agent);
   std::printf("  [%s] min eigenvalue of M         %.3g\n", K::agent, min_lambda);

@@ -1,10 +1,12 @@
 // The model-generic finite-difference checks (ergolift/testing/rbd_checks.hpp) on the
 // hand-written models.
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "ergolift/rbd/algorithms.hpp"
+#include "ergolift/rbd/tree_cholesky.hpp"
 #include "ergolift/testing/rbd_checks.hpp"
 #include "humanoid_model.hpp"
 #include "test_models.hpp"
@@ -47,6 +49,15 @@ TYPED_TEST(GenericChecks, JdotNuMatchesFiniteDifferences) {
     const auto q = check::random_configuration<TypeParam>(rng, 3.0);
     const auto nu = check::random_velocity<TypeParam>(rng, 2.0);
     for (int f = 0; f < TypeParam::n_frames; ++f) EXPECT_LT(check::frame_jdot_nu_error(q, nu, f), 1e-6) << "frame " << f;
+  }
+}
+
+TYPED_TEST(GenericChecks, TreeCholeskyFactorsTheMassMatrixWithoutFillIn) {
+  std::mt19937 rng(14);
+  for (int i = 0; i < n_samples; ++i) {
+    bool factored = false;
+    EXPECT_LT(check::tree_cholesky_error(check::random_configuration<TypeParam>(rng, 3.0), factored), 1e-9);
+    EXPECT_TRUE(factored);
   }
 }
 
@@ -117,4 +128,24 @@ TYPED_TEST(GenericChecks, FreeMotionConservesEnergy) {
   const double fine = check::free_motion_energy_drift(q, nu, 0.2, 1e-3);
   EXPECT_LT(fine, 1e-4);
   EXPECT_LT(fine, 0.4 * coarse + 1e-12);
+}
+
+TEST(TreeCholesky, RefusesAMatrixThatIsNotPositiveDefinite) {
+  using Model = models::Humanoid32;
+  std::mt19937 rng(15);
+  rbd::Workspace<Model> ws;
+  rbd::forward_kinematics(check::random_configuration<Model>(rng, 3.0), ws);
+  rbd::MassMatrix<Model> M;
+  rbd::mass_matrix(ws, M);
+  rbd::TreeCholesky<Model> factor;
+  ASSERT_TRUE(factor.compute(M));
+  rbd::MassMatrix<Model> bad = M;
+  bad(Model::nv - 1, Model::nv - 1) = -1.0;
+  EXPECT_FALSE(factor.compute(bad));
+  bad = M;
+  bad(3, 3) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(factor.compute(bad));
+  bad = M;
+  bad(2, 2) = 0.0;  // a base velocity with no inertia
+  EXPECT_FALSE(factor.compute(bad));
 }

@@ -1,6 +1,6 @@
 #pragma once
 // One agent's share of the coupled dynamics at the current state: its mass matrix (and
-// its Cholesky factor), bias forces, and the stacked Jacobians and J-dot-nu of the frames
+// its Cholesky factor on the tree's pattern, rbd/tree_cholesky.hpp), bias forces, and the stacked Jacobians and J-dot-nu of the frames
 // it touches the world or the object with. Computed with the generated kernels.
 #include <array>
 
@@ -9,6 +9,7 @@
 
 #include "ergolift/control/coupled_sizes.hpp"
 #include "ergolift/rbd/algorithms.hpp"
+#include "ergolift/rbd/tree_cholesky.hpp"
 
 namespace ergolift::control {
 
@@ -20,11 +21,12 @@ struct AgentDynamics {
 
   rbd::Workspace<Model> ws;
   rbd::MassMatrix<Model> M;
-  Eigen::LLT<rbd::MassMatrix<Model>> M_llt;
+  rbd::TreeCholesky<Model> M_factor;
   rbd::Velocity<Model> h;
   Eigen::Matrix<double, nk, nv> J;           // contact frames, stacked
   Eigen::Matrix<double, nk, 1> Jdot_nu;
-  Eigen::Matrix<double, nv, nk> Minv_JT;     // M⁻¹ Jᵀ
+  // M⁻¹ Jᵀ, row-major: the tree solves work on rows, each a vector of nk.
+  Eigen::Matrix<double, nv, nk, Eigen::RowMajor> Minv_JT;
   Eigen::Matrix<double, nv, 1> Minv_h;       // M⁻¹ h
   std::array<Eigen::Isometry3d, NContacts> X_IC;  // contact frame poses
   rbd::FrameJacobian<Model> J_frame;          // scratch
@@ -42,10 +44,11 @@ struct AgentDynamics {
       J.template middleRows<6>(6 * k) = J_frame;
       Jdot_nu.template segment<6>(6 * k) = rbd::frame_jdot_nu<Model>(ws, nu, frames[k]);
     }
-    M_llt.compute(M);
-    if (M_llt.info() != Eigen::Success) return false;
-    Minv_JT = M_llt.solve(J.transpose());
-    Minv_h = M_llt.solve(h);
+    if (!M_factor.compute(M)) return false;
+    Minv_JT = J.transpose();
+    M_factor.solve_in_place(Minv_JT);
+    Minv_h = h;
+    M_factor.solve_in_place(Minv_h);
     return true;
   }
 };

@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "ergolift/rbd/algorithms.hpp"
+#include "ergolift/rbd/tree_cholesky.hpp"
 #include "ergolift/spatial/axis_angle.hpp"
 #include "ergolift/spatial/rotation_log.hpp"
 #include "ergolift/spatial/skew.hpp"
@@ -250,6 +251,37 @@ double mass_matrix_min_eigenvalue(const Configuration<Model>& q) {
   rbd::mass_matrix(ws, M);
   Eigen::MatrixXd Md = M;
   return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Md, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
+}
+
+// The tree factorisation M = LᵀL (rbd/tree_cholesky.hpp) at q: the largest of ‖M − LᵀL‖,
+// of the entries of L outside the tree's pattern (must stay exactly zero: no fill-in), and
+// of the residual ‖M (M⁻¹X) − X‖ for the dense X = I, relative to ‖M‖. Also returns false
+// in `factored` when the factorisation refused M.
+template <class Model>
+double tree_cholesky_error(const Configuration<Model>& q, bool& factored) {
+  Workspace<Model> ws;
+  rbd::forward_kinematics(q, ws);
+  rbd::MassMatrix<Model> M;
+  rbd::mass_matrix(ws, M);
+  rbd::TreeCholesky<Model> factor;
+  factored = factor.compute(M);
+  const auto& L = factor.factor();
+  double off_pattern = 0.0;
+  constexpr auto lambda = rbd::velocity_parents<Model>();
+  for (int i = 0; i < Model::nv; ++i) {
+    for (int j = 0; j < Model::nv; ++j) {
+      bool on_pattern = j == i;
+      for (int a = lambda[i]; a >= 0 && !on_pattern; a = lambda[a]) on_pattern = a == j;
+      if (!on_pattern) off_pattern = std::max(off_pattern, std::abs(L(i, j)));
+    }
+  }
+  Eigen::Matrix<double, Model::nv, Model::nv, Eigen::RowMajor> X =
+      Eigen::Matrix<double, Model::nv, Model::nv, Eigen::RowMajor>::Identity();
+  factor.solve_in_place(X);
+  const rbd::MassMatrix<Model> residual = M * X - rbd::MassMatrix<Model>::Identity();
+  const double scale = M.cwiseAbs().maxCoeff();
+  return std::max({(M - L.transpose() * L).cwiseAbs().maxCoeff() / scale, off_pattern,
+                   residual.cwiseAbs().maxCoeff()});
 }
 
 // Bias forces against virtual power of the Newton-Euler wrenches of every body along the
