@@ -50,6 +50,8 @@ class CollaborativeController {
   using Parameters = ControllerParameters<S>;
   using Solver = qp::DenseQpSolver<nf, Sizes::n_equalities, Sizes::n_inequalities>;
   using RobotJoints = Eigen::Matrix<double, njR, 1>;
+  using RobotTorqueMap = AgentTorqueMap<Robot, ncR, nc, Sizes::n_reaching_robot>;
+  using HumanTorqueMap = AgentTorqueMap<Human, ncH, nc, Sizes::n_reaching_human>;
 
   ControllerStatus configure(const Parameters& p, ClockFunction clock = nullptr) noexcept;
 
@@ -69,8 +71,8 @@ class CollaborativeController {
   const typename Solver::ProblemType& problem() const noexcept { return problem_; }
   const typename Solver::ResultType& result() const noexcept { return result_; }
   // τ = T f + t of the last tick, per agent.
-  const AgentTorqueMap<Robot, ncR, nc>& robot_torque_map() const noexcept { return torque_robot_; }
-  const AgentTorqueMap<Human, ncH, nc>& human_torque_map() const noexcept { return torque_human_; }
+  const RobotTorqueMap& robot_torque_map() const noexcept { return torque_robot_; }
+  const HumanTorqueMap& human_torque_map() const noexcept { return torque_human_; }
   const AgentDynamics<Robot, ncR>& robot_dynamics() const noexcept { return robot_; }
   const AgentDynamics<Human, ncH>& human_dynamics() const noexcept { return human_; }
   const ObjectDynamics<Object, nc>& object_dynamics() const noexcept { return obj_; }
@@ -197,8 +199,8 @@ class CollaborativeController {
   AgentDynamics<Human, ncH> human_;
   ObjectDynamics<Object, nc> obj_;
   ObjectAcceleration<Object, nc> obj_acc_;
-  AgentTorqueMap<Robot, ncR, nc> torque_robot_;
-  AgentTorqueMap<Human, ncH, nc> torque_human_;
+  RobotTorqueMap torque_robot_;
+  HumanTorqueMap torque_human_;
   rbd::Workspace<Robot> ws_reference_;
   TrajectoryAdvancement<njR, kMaxPostures, 6> advancement_;
 
@@ -373,17 +375,19 @@ void CollaborativeController<S>::assemble_cost(const Inputs& in) noexcept {
                            p_.postural_kd * (nu_robot_.template tail<njR>() - s_dot_des_);
   tau0_robot_ = robot_.h.template tail<njR>() - post;
   tau0_human_ = human_.h.template tail<njH>();  // gravity compensation model
-  torque_robot_.update(robot_, Sizes::robot_contacts, obj_.J_handle, obj_.Jdot_nu_handle,
+  torque_robot_.update(robot_, Sizes::robot_contacts, Sizes::reaching_robot, obj_.J_handle,
+                       obj_.Jdot_nu_handle,
                        obj_acc_.P, obj_acc_.p, tau0_robot_, p_.pinv_damping);
-  torque_human_.update(human_, Sizes::human_contacts, obj_.J_handle, obj_.Jdot_nu_handle,
+  torque_human_.update(human_, Sizes::human_contacts, Sizes::reaching_human, obj_.J_handle,
+                       obj_.Jdot_nu_handle,
                        obj_acc_.P, obj_acc_.p, tau0_human_, p_.pinv_damping);
 
   auto& H = problem_.H;
   auto& g = problem_.g;
-  H.noalias() = p_.torque_weight_robot * torque_robot_.T.transpose() * torque_robot_.T;
-  H.noalias() += p_.torque_weight_human * torque_human_.T.transpose() * torque_human_.T;
-  g.noalias() = p_.torque_weight_robot * torque_robot_.T.transpose() * torque_robot_.t;
-  g.noalias() += p_.torque_weight_human * torque_human_.T.transpose() * torque_human_.t;
+  H.setZero();
+  g.setZero();
+  torque_robot_.add_torque_cost(p_.torque_weight_robot, H, g);
+  torque_human_.add_torque_cost(p_.torque_weight_human, H, g);
   int shoe = 0;
   for (int k = 0; k < ncH; ++k) {
     const int i = Sizes::human_contacts[k];

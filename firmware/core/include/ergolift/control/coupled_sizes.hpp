@@ -55,6 +55,32 @@ struct CoupledSizes {
       indices<n_contacts_robot>(Agent::robot);
   static constexpr std::array<int, n_contacts_human> human_contacts =
       indices<n_contacts_human>(Agent::human);
+
+  // The contacts whose wrenches reach agent a's torques: its own, and every grasp (the
+  // grasps move the object, which moves the agent's own grasps). The other agent's feet
+  // do not: those columns of τ_a = T f + t are zero.
+  static constexpr bool reaches(int i, Agent a) {
+    return S::contacts[i].agent == a || S::contacts[i].kind == ContactKind::grasp;
+  }
+  static constexpr int count_reaching(Agent a) {
+    int n = 0;
+    for (int i = 0; i < n_contacts; ++i) n += reaches(i, a) ? 1 : 0;
+    return n;
+  }
+  template <int N>
+  static constexpr std::array<int, N> reaching(Agent a) {
+    std::array<int, N> idx{};
+    int k = 0;
+    for (int i = 0; i < n_contacts; ++i)
+      if (reaches(i, a)) idx[k++] = i;
+    return idx;
+  }
+  static constexpr int n_reaching_robot = count_reaching(Agent::robot);
+  static constexpr int n_reaching_human = count_reaching(Agent::human);
+  static constexpr std::array<int, n_reaching_robot> reaching_robot =
+      reaching<n_reaching_robot>(Agent::robot);
+  static constexpr std::array<int, n_reaching_human> reaching_human =
+      reaching<n_reaching_human>(Agent::human);
 };
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;

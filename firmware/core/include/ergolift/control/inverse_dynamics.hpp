@@ -55,59 +55,98 @@ struct ObjectAcceleration {
   }
 };
 
-// τ_a = T f + t for one agent with NCa contacts among NC.
-template <class Model, int NCa, int NC>
+// τ_a = T f + t for one agent with NCa contacts among NC, of which NCr reach its torques
+// (CoupledSizes::reaching_*): T is computed on those columns only (Tr) and is zero on the
+// others, which for the paper's scene (8 contacts, 6 reaching) saves a quarter of every
+// product and, in the QP's Hessian, almost half.
+template <class Model, int NCa, int NC, int NCr>
 struct AgentTorqueMap {
   static constexpr int nv = Model::nv;
   static constexpr int nj = Model::n_joints;
   static constexpr int nk = 6 * NCa;
   static constexpr int nf = 6 * NC;
+  static constexpr int nr = 6 * NCr;
 
-  Eigen::Matrix<double, nj, nf> T;
+  Eigen::Matrix<double, nj, nf> T = Eigen::Matrix<double, nj, nf>::Zero();
   Eigen::Matrix<double, nj, 1> t;
+  Eigen::Matrix<double, nj, nr> Tr;  // the columns of T of the reaching contacts
 
   // Scratch, kept here so that nothing lives on a large stack frame.
   Eigen::Matrix<double, nk, nj> Lambda;
   Eigen::Matrix<double, nj, nk> Lambda_pinv;
   Eigen::Matrix<double, nk, nk> G;
   Eigen::Matrix<double, nk, 6> J_obj;
-  Eigen::Matrix<double, nk, nf> Bf;
+  Eigen::Matrix<double, 6, nr> P_r;  // the object's P_o on the reaching columns
+  Eigen::Matrix<double, nk, nr> Br;
   Eigen::Matrix<double, nk, 1> b0;
-  Eigen::Matrix<double, nj, nf> E;
-  Eigen::Matrix<double, nk, nf> R;
+  Eigen::Matrix<double, nj, nk> E_own;  // −J_sᵀ of the own contacts
+  Eigen::Matrix<double, nk, nk> Lambda_E_own;
+  Eigen::Matrix<double, nk, nr> Rr;
+  Eigen::Matrix<double, nr, nr> H_r;
+  Eigen::Matrix<double, nr, 1> g_r;
+  std::array<int, NCr> reaching_{};
+  std::array<int, NCa> own_column{};  // own contact k is reaching contact own_column[k]
 
-  // `contacts` maps this agent's k-th contact to its global index; `tau0_const` is
-  // h_s − (postural feedback), the constant part of τ_0.
+  // `contacts` maps this agent's k-th contact to its global index, `reaching` lists the
+  // reaching contacts (global indices, ascending, a superset of `contacts`); `tau0_const`
+  // is h_s − (postural feedback), the constant part of τ_0.
   void update(const AgentDynamics<Model, NCa>& dyn, const std::array<int, NCa>& contacts,
+              const std::array<int, NCr>& reaching,
               const std::array<Eigen::Matrix<double, 6, 6>, NC>& J_handle,
               const std::array<Vector6d, NC>& Jdot_nu_handle,
               const Eigen::Matrix<double, 6, nf>& P_o, const Vector6d& p_o,
               const Eigen::Matrix<double, nj, 1>& tau0_const, double damping) noexcept {
+    reaching_ = reaching;
     G.noalias() = dyn.J * dyn.Minv_JT;
     Lambda = dyn.Minv_JT.template bottomRows<nj>().transpose();
-    E.setZero();
-    Bf.setZero();
+    for (int c = 0; c < NCr; ++c) P_r.template middleCols<6>(6 * c) = P_o.template middleCols<6>(6 * reaching[c]);
     for (int k = 0; k < NCa; ++k) {
       const int i = contacts[k];
+      int c = 0;
+      while (reaching[c] != i) ++c;
+      own_column[k] = c;
       J_obj.template middleRows<6>(6 * k) = J_handle[i];
       b0.template segment<6>(6 * k) =
           -(dyn.Jdot_nu.template segment<6>(6 * k) - Jdot_nu_handle[i]);
-      Bf.template middleCols<6>(6 * i) = -G.template middleCols<6>(6 * k);
-      E.template middleCols<6>(6 * i) =
+      E_own.template middleCols<6>(6 * k) =
           -dyn.J.template block<6, nj>(6 * k, nv - nj).transpose();
     }
+    // B f + b0 with B = −G on the own columns plus J_obj P_o.
+    Br.noalias() = J_obj * P_r;
+    for (int k = 0; k < NCa; ++k)
+      Br.template middleCols<6>(6 * own_column[k]) -= G.template middleCols<6>(6 * k);
     b0.noalias() += dyn.J * dyn.Minv_h;
     b0.noalias() += J_obj * p_o;
-    Bf.noalias() += J_obj * P_o;
 
     damped_pseudo_inverse(Lambda, damping, Lambda_pinv);
-    R = Bf;
-    R.noalias() -= Lambda * E;
-    T = E;
-    T.noalias() += Lambda_pinv * R;
+    // T = E + Λ†(B − Λ E), E non-zero on the own columns only.
+    Lambda_E_own.noalias() = Lambda * E_own;
+    Rr = Br;
+    for (int k = 0; k < NCa; ++k)
+      Rr.template middleCols<6>(6 * own_column[k]) -= Lambda_E_own.template middleCols<6>(6 * k);
+    Tr.noalias() = Lambda_pinv * Rr;
+    for (int k = 0; k < NCa; ++k)
+      Tr.template middleCols<6>(6 * own_column[k]) += E_own.template middleCols<6>(6 * k);
+    for (int c = 0; c < NCr; ++c) T.template middleCols<6>(6 * reaching[c]) = Tr.template middleCols<6>(6 * c);
     b0.noalias() -= Lambda * tau0_const;
     t = tau0_const;
     t.noalias() += Lambda_pinv * b0;
+  }
+
+  // H += w TᵀT and g += w Tᵀt (the agent's share of the weighted torque norm), from Tr.
+  template <int NF>
+  void add_torque_cost(double w, Eigen::Matrix<double, NF, NF>& H,
+                       Eigen::Matrix<double, NF, 1>& g) noexcept {
+    static_assert(NF == nf);
+    H_r.noalias() = w * Tr.transpose() * Tr;
+    g_r.noalias() = w * Tr.transpose() * t;
+    // `reaching` is ascending, so the reaching columns keep their order in f.
+    for (int c = 0; c < NCr; ++c) {
+      const int i = reaching_[c];
+      g.template segment<6>(6 * i) += g_r.template segment<6>(6 * c);
+      for (int d = 0; d < NCr; ++d)
+        H.template block<6, 6>(6 * i, 6 * reaching_[d]) += H_r.template block<6, 6>(6 * c, 6 * d);
+    }
   }
 };
 
