@@ -20,7 +20,8 @@
 namespace ergolift::control {
 
 // A† of a fixed-size matrix, damped by `damping` relative to its mean squared singular
-// value; exact for full-rank matrices up to that damping, smooth through rank loss.
+// value; exact for full-rank matrices up to that damping, smooth through rank loss. The
+// damped Gram matrix is positive definite (δ > 0), so Cholesky needs no pivoting.
 template <int R, int C>
 inline void damped_pseudo_inverse(const Eigen::Matrix<double, R, C>& A, double damping,
                                   Eigen::Matrix<double, C, R>& A_pinv) noexcept {
@@ -28,12 +29,12 @@ inline void damped_pseudo_inverse(const Eigen::Matrix<double, R, C>& A, double d
     Eigen::Matrix<double, C, C> AtA = A.transpose() * A;
     const double delta = damping * std::max(AtA.trace() / C, 1e-12);
     AtA.diagonal().array() += delta;
-    A_pinv = AtA.ldlt().solve(A.transpose());
+    A_pinv = AtA.llt().solve(A.transpose());
   } else {
     Eigen::Matrix<double, R, R> AAt = A * A.transpose();
     const double delta = damping * std::max(AAt.trace() / R, 1e-12);
     AAt.diagonal().array() += delta;
-    A_pinv = AAt.ldlt().solve(A).transpose();
+    A_pinv = AAt.llt().solve(A).transpose();
   }
 }
 
