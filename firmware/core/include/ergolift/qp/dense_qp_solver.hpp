@@ -100,6 +100,7 @@ class DenseQpSolver {
     HZ_basic_.setZero(n, n);
     H_reduced_.setZero(n, n);
     J_.setZero(n, n);
+    J_rows_.setZero(n, n);
     R_.setZero(n, n);
     for (Vector* v : {&x_, &w_, &g_reduced_, &d_, &z_, &r_, &u_, &b_active_, &work_, &work2_,
                       &normal_, &row_}) {
@@ -441,11 +442,23 @@ class DenseQpSolver {
     g_reduced_.head(m).noalias() = Z.transpose() * row_;
     llt_.compute(H_reduced_);
     if (llt_.info() != Eigen::Success) return false;
-    // J = L⁻ᵀ (upper triangular): Lᵀ J = I by one triangular solve with many right-hand
-    // sides (for m = 30 it takes 40 % less than solving column by column with dot products).
-    auto J = J_.topLeftCorner(m, m);
-    J.setIdentity();
-    llt_.matrixU().solveInPlace(J);
+    // J = L⁻ᵀ (upper triangular) by back substitution on its rows, Lᵀ J = I:
+    //   J(i, :) = (e_iᵀ − Σ_{k>i} L(k, i) J(k, :)) / L(i, i),  J(k, :) zero left of k.
+    // Rows of a row-major scratch vectorise; for m = 30 this takes a third of the time of
+    // Eigen's triangular solve with the identity as right-hand side (measured).
+    const auto& L = llt_.matrixLLT();  // lower triangle holds L
+    for (int i = m - 1; i >= 0; --i) {
+      auto row = J_rows_.row(i);
+      row.segment(i, m - i).setZero();
+      row(i) = 1.0;
+      for (int k = i + 1; k < m; ++k) {
+        row.segment(k, m - k) -= L(k, i) * J_rows_.row(k).segment(k, m - k);
+      }
+      row.segment(i, m - i) *= 1.0 / L(i, i);
+    }
+    J_.topLeftCorner(m, m).template triangularView<Eigen::Upper>() =
+        J_rows_.topLeftCorner(m, m);
+    J_.topLeftCorner(m, m).template triangularView<Eigen::StrictlyLower>().setZero();
     return true;
   }
 
@@ -575,6 +588,7 @@ class DenseQpSolver {
   ReducedMatrix H_reduced_;
   Eigen::LLT<ReducedMatrix> llt_;
   Matrix J_;  // top-left m × m used
+  Eigen::Matrix<double, N, N, (N == 1 ? Eigen::ColMajor : Eigen::RowMajor)> J_rows_;  // scratch
   Matrix R_;
   Vector x_;
   Vector w_;
