@@ -1,7 +1,8 @@
 // Runs the controller's tick on synthetic inputs — a standing robot and person holding the
 // box, the person swaying so that every matrix changes every tick — and prints the compute
-// time per tick (p50, p99, p99.9, max), its split between the dynamics kernels, the
-// assembly of the QP and the QP solve, the QP iterations, and the heap allocations per tick.
+// time per tick (p50, p99, p99.9, max) in wall time and in the thread's CPU time, the split
+// of the wall time between the dynamics kernels, the assembly of the QP and the QP solve,
+// the QP iterations, and the heap allocations per tick.
 #include "bench.hpp"
 
 #include <time.h>
@@ -27,11 +28,15 @@ namespace {
 
 using S = ERGOLIFT_RT_SCENARIO_TYPE;
 
-std::uint64_t monotonic_ns() noexcept {
+std::uint64_t clock_ns(clockid_t clock) noexcept {
   timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(clock, &ts);
   return static_cast<std::uint64_t>(ts.tv_sec) * 1000000000ull + static_cast<std::uint64_t>(ts.tv_nsec);
 }
+std::uint64_t monotonic_ns() noexcept { return clock_ns(CLOCK_MONOTONIC); }
+// The thread's CPU time: leaves out the time the thread was preempted, which on a shared,
+// non-real-time machine makes most of the wall-time tail.
+std::uint64_t thread_cpu_ns() noexcept { return clock_ns(CLOCK_THREAD_CPUTIME_ID); }
 
 struct Distribution {
   double p50, p99, p999, max, mean;
@@ -110,8 +115,9 @@ int run_bench(int argc, char** argv) {
     return 1;
   }
 
-  std::vector<double> total, dynamics, assembly, qp, iterations;
+  std::vector<double> total, total_cpu, dynamics, assembly, qp, iterations;
   total.reserve(o.ticks);
+  total_cpu.reserve(o.ticks);
   dynamics.reserve(o.ticks);
   assembly.reserve(o.ticks);
   qp.reserve(o.ticks);
@@ -123,7 +129,9 @@ int run_bench(int argc, char** argv) {
   for (long k = 0; k < o.ticks; ++k) {
     scene->sway(1e-3 * static_cast<double>(k), in);
     const HeapCounter counter;
+    const std::uint64_t cpu_start = thread_cpu_ns();
     controller->tick(in, out);
+    total_cpu.push_back(1e-3 * static_cast<double>(thread_cpu_ns() - cpu_start));
     allocations += counter.allocations();
     failed += out.status != control::TickStatus::ok;
     total.push_back(1e-3 * out.timings.total_ns);
@@ -132,7 +140,8 @@ int run_bench(int argc, char** argv) {
     qp.push_back(1e-3 * out.timings.qp_ns);
     iterations.push_back(out.qp_iterations);
   }
-  const Distribution t = distribution(total), d = distribution(dynamics),
+  const Distribution t = distribution(total), tc = distribution(total_cpu),
+                     d = distribution(dynamics),
                      a = distribution(assembly), q = distribution(qp),
                      it = distribution(iterations);
   const double allocations_per_tick = static_cast<double>(allocations) / static_cast<double>(o.ticks);
@@ -147,7 +156,8 @@ int run_bench(int argc, char** argv) {
     std::cout << "{\"scenario\": \"" << S::name << "\", \"ticks\": " << o.ticks
               << ", \"qp\": {\"variables\": " << Sizes::n_wrench << ", \"equalities\": "
               << Sizes::n_equalities << ", \"inequalities\": " << Sizes::n_inequalities << "}"
-              << ", \"unit\": \"us\", \"total\": " << obj(t) << ", \"dynamics\": " << obj(d)
+              << ", \"unit\": \"us\", \"total\": " << obj(t)
+              << ", \"total_thread_cpu\": " << obj(tc) << ", \"dynamics\": " << obj(d)
               << ", \"assembly\": " << obj(a) << ", \"qp_solve\": " << obj(q)
               << ", \"qp_iterations\": " << obj(it) << ", \"failed_ticks\": " << failed
               << ", \"heap_allocations_per_tick\": " << allocations_per_tick << "}\n";
@@ -163,6 +173,7 @@ int run_bench(int argc, char** argv) {
                 << std::setw(8) << x.mean << "\n";
     };
     row("total", t);
+    row("total, thread CPU", tc);
     row("  kinematics+dynamics", d);
     row("  assembly", a);
     row("  QP solve", q);
