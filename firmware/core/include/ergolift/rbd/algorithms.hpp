@@ -11,6 +11,8 @@
 //   center_of_mass(ws)                        p_IG
 //   centroidal_momentum_matrix(ws, A_G), centroidal_momentum(ws, nu)
 //                                             [m v_G; angular momentum about G]
+//   TreeCholesky<Model> (tree_cholesky.hpp)   M = LᵀL on the tree's pattern, M⁻¹X by
+//                                             sparse row solves
 //
 // Everything is noexcept, sized at compile time and allocation-free. The workspace caches
 // body and subtree inertias between calls for one configuration (mass_matrix and
@@ -24,4 +26,5 @@
 #include "ergolift/rbd/jacobian.hpp"
 #include "ergolift/rbd/jdot_nu.hpp"
 #include "ergolift/rbd/rnea.hpp"
+#include "ergolift/rbd/tree_cholesky.hpp"
 #include "ergolift/rbd/types.hpp"
