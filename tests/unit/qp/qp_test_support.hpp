@@ -63,7 +63,11 @@ void check_random_problems(int count, unsigned first_seed, RandomQpOptions optio
     const QpStatus status = f.solver->solve(*f.problem, *f.result);
     ASSERT_EQ(status, QpStatus::optimal) << "seed " << seed;
     ASSERT_LE(f.result->kkt.max(), kCertified) << "seed " << seed;
-    worst = std::max(worst, f.result->kkt.max());
+    // The solver certifies from its own products; recompute the residuals independently.
+    const double independent = ergolift::qp::compute_kkt_residuals(
+        *f.problem, f.result->x, f.result->y_eq, f.result->y, f.result->y_x).max();
+    ASSERT_LE(independent, kCertified) << "seed " << seed;
+    worst = std::max({worst, f.result->kkt.max(), independent});
     iterations += f.result->iterations;
     max_iterations = std::max(max_iterations, f.result->iterations);
     active += f.result->active_set.size();
