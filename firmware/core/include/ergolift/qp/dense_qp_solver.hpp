@@ -444,8 +444,9 @@ class DenseQpSolver {
     if (llt_.info() != Eigen::Success) return false;
     // J = L⁻ᵀ (upper triangular) by back substitution on its rows, Lᵀ J = I:
     //   J(i, :) = (e_iᵀ − Σ_{k>i} L(k, i) J(k, :)) / L(i, i),  J(k, :) zero left of k.
-    // Rows of a row-major scratch vectorise; for m = 30 this takes a third of the time of
-    // Eigen's triangular solve with the identity as right-hand side (measured).
+    // Rows of a row-major scratch vectorise. On the controller's QP (m = 30) the whole solve
+    // took 67 thousand time-stamp-counter cycles this way, 71 with Eigen's triangular solve
+    // against the identity and 77 with dot products column by column (host/qp/README.md).
     const auto& L = llt_.matrixLLT();  // lower triangle holds L
     for (int i = m - 1; i >= 0; --i) {
       auto row = J_rows_.row(i);
