@@ -117,7 +117,7 @@ Contact read_contact(const Reader& r, const YAML::Node& node, const std::string&
                      const Scenario& scenario) {
   r.only_keys(node, field,
               {"name", "type", "agent", "frame", "object", "friction", "torsional_friction",
-               "min_normal_force", "sole", "normal"});
+               "min_normal_force", "sole", "normal", "hold"});
   Contact c;
   c.name = r.text(r.required(node, field, "name"), field + ".name");
   const YAML::Node type = r.required(node, field, "type");
@@ -148,8 +148,17 @@ Contact read_contact(const Reader& r, const YAML::Node& node, const std::string&
              "a grasp holds the object ('" + c.other_agent + "')");
     c.other_frame =
         r.text(r.required(object, field + ".object", "frame"), field + ".object.frame");
+    if (const YAML::Node hold = node["hold"]) {
+      const std::string h = r.text(hold, field + ".hold");
+      if (h == "point")
+        c.point_hold = true;
+      else if (h != "rigid")
+        r.fail(hold, field + ".hold", "expected rigid or point, got '" + h + "'");
+    }
   } else if (node["object"]) {
     r.fail(node["object"], field + ".object", "a foot contact touches the ground");
+  } else if (node["hold"]) {
+    r.fail(node["hold"], field + ".hold", "only a grasp has a hold");
   }
   auto positive = [&](const char* key, double& value, bool allow_zero) {
     if (!node[key]) return;

@@ -121,6 +121,22 @@ TEST_F(BadInput, UnknownFrameInContact) {
   expect_one_line_error({"scenario.yaml", "contacts.c", "'nowhere'"});
 }
 
+TEST_F(BadInput, UnknownGraspHold) {
+  write("arm.urdf", arm_urdf());
+  write("scenario.yaml",
+        arm_scenario("", "  object:\n    urdf: arm.urdf\n    base: base\n    driven_joints: [shoulder]\n"
+                         "contacts:\n  - {name: g, type: grasp, agent: robot, frame: tool,\n"
+                         "     object: {agent: object, frame: tool}, hold: loose}\n"));
+  expect_one_line_error({"scenario.yaml", "contacts[0].hold", "expected rigid or point", "'loose'"});
+}
+
+TEST_F(BadInput, HoldOnAFoot) {
+  write("arm.urdf", arm_urdf());
+  write("scenario.yaml",
+        arm_scenario("", "contacts:\n  - {name: c, type: foot, agent: robot, frame: tool, hold: point}\n"));
+  expect_one_line_error({"scenario.yaml", "contacts[0].hold", "only a grasp"});
+}
+
 TEST_F(BadInput, JointNeitherDrivenNorHeld) {
   write("arm.urdf", arm_urdf());
   write("scenario.yaml", arm_scenario("", "", "[]"));

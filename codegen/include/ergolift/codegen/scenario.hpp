@@ -53,6 +53,9 @@ struct Contact {
   std::array<double, 2> sole_y{-0.045, 0.05};
   // grasp: direction of the compression the hand applies, in the object's handle frame
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+  // grasp: rigid (the hand's pose is fixed to the handle: a 6-axis wrench) or point (the
+  // hand holds the handle at a point and may turn about it: a force, no moment)
+  bool point_hold = false;
 };
 
 struct Scenario {
