@@ -60,7 +60,7 @@ TEST(TrajectoryAdvancement, PsiFollowsTheHandUpAndDownWithinRange) {
     const double w = t < 5.0 ? 1.2 * t / 5.0 : 1.2 - 1.4 * (t - 5.0) / 7.0;
     const double w_dot = t < 5.0 ? 1.2 / 5.0 : -1.4 / 7.0;
     const Eigen::Vector3d p = J_s * a.desired(a.psi());
-    a.step(J_s, p, w * top, w_dot * top, dt);
+    a.step(J_s * a.delta(a.psi()), p, w * top, w_dot * top, dt);
     EXPECT_GE(a.psi(), 0.0);
     EXPECT_LE(a.psi(), 2.0);
     if (t < 5.0 && a.psi() > psi_prev + 1e-12) went_up = true;
@@ -87,9 +87,29 @@ TEST(TrajectoryAdvancement, PsiFollowsTheHandUpAndDownWithinRange) {
 TEST(TrajectoryAdvancement, StepIsClamped) {
   Advancement a = three_postures(1e9, 0.5);
   const Eigen::Matrix3d J_s = Eigen::Matrix3d::Identity();
-  a.step(J_s, Eigen::Vector3d::Zero(), Eigen::Vector3d(10, 0, 0), Eigen::Vector3d::Zero(), 0.001);
+  a.step(J_s * a.delta(a.psi()), Eigen::Vector3d::Zero(), Eigen::Vector3d(10, 0, 0),
+         Eigen::Vector3d::Zero(), 0.001);
   EXPECT_DOUBLE_EQ(a.psi(), 0.5);
   EXPECT_DOUBLE_EQ(a.psi_dot(), 500.0);
+}
+
+// The paper's K_track = 3000 at 1 kHz: an explicit Euler step would multiply the error by
+// 1 - K dt = -2 every tick. The step decays it by exp(-K dt) instead: psi approaches a still
+// target from below, never overshoots, and is there to 1e-9 within ten ticks.
+TEST(TrajectoryAdvancement, ThePapersGainAtOneKilohertzConvergesWithoutOvershoot) {
+  Advancement a = three_postures(3000.0, 0.5);
+  Eigen::Matrix3d J_s;
+  J_s << 0.1, 0.0, 0.0, 0.0, 0.1, 0.0, 0.2, -0.1, 0.3;
+  const Eigen::Vector3d target = J_s * a.desired(0.7);
+  double previous = a.psi();
+  for (int k = 0; k < 10; ++k) {
+    a.step(J_s * a.delta(a.psi()), J_s * a.desired(a.psi()), target, Eigen::Vector3d::Zero(),
+           0.001);
+    EXPECT_GE(a.psi(), previous) << k;
+    EXPECT_LE(a.psi(), 0.7 + 1e-12) << k;
+    previous = a.psi();
+  }
+  EXPECT_NEAR(a.psi(), 0.7, 1e-9);
 }
 
 }  // namespace

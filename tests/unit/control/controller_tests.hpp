@@ -112,6 +112,46 @@ TYPED_TEST_P(ControllerTest, HoldingStillBalancesEveryAgentInsideTheCones) {
   EXPECT_NEAR(robot_lift + human_lift, mO * 9.81, 1e-6);
 }
 
+// The torques realise the wrenches: with τ* and f* every contact gets the acceleration its
+// constraint demands, J ν̇ + J̇ν = 0 at the feet and the handle's acceleration at the grasps
+// (only its translation for a point hold, whose moment is zero). An agent with more
+// constraint rows than joints (the robot with rigid grasps) could not meet this.
+TYPED_TEST_P(ControllerTest, TheTorquesGiveEveryContactItsConstrainedAcceleration) {
+  using S = typename TypeParam::S;
+  using Sizes = control::CoupledSizes<S>;
+  ASSERT_EQ(this->controller_->tick(this->scene_.inputs, this->out_), control::TickStatus::ok);
+  const auto& f = this->out_.wrenches;
+  const auto& P = this->scene_.parameters;
+  const auto& obj = this->controller_->object_dynamics();
+  Eigen::Matrix<double, 6, 1> gen_o = -obj.h;
+  for (int i = 0; i < Sizes::n_contacts; ++i)
+    if (S::contacts[i].kind == control::ContactKind::grasp)
+      gen_o -= obj.J_handle[i].transpose() * f.template segment<6>(6 * i);
+  const Eigen::Matrix<double, 6, 1> nu_dot_o = obj.M.ldlt().solve(gen_o);
+  auto check = [&](const auto& dyn, const auto& contacts, const auto& tau) {
+    using Dyn = std::decay_t<decltype(dyn)>;
+    Eigen::Matrix<double, Dyn::nv, 1> gen = -dyn.h;
+    gen.template tail<Dyn::nj>() += tau;
+    for (std::size_t k = 0; k < contacts.size(); ++k)
+      gen += dyn.J.template middleRows<6>(6 * k).transpose() * f.template segment<6>(6 * contacts[k]);
+    const Eigen::Matrix<double, Dyn::nv, 1> nu_dot = dyn.M.ldlt().solve(gen);
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+      const int i = contacts[k];
+      Eigen::Matrix<double, 6, 1> a = dyn.J.template middleRows<6>(6 * k) * nu_dot +
+                                      dyn.Jdot_nu.template segment<6>(6 * k);
+      if (S::contacts[i].kind == control::ContactKind::grasp)
+        a -= obj.J_handle[i] * nu_dot_o + obj.Jdot_nu_handle[i];
+      if (P.point_grasp[i]) {
+        EXPECT_LT(f.template segment<3>(6 * i + 3).norm(), 1e-9) << S::contact_names[i];
+        a.template tail<3>().setZero();
+      }
+      EXPECT_LT(a.norm(), 1e-6) << S::contact_names[i] << ": " << a.transpose();
+    }
+  };
+  check(this->controller_->robot_dynamics(), Sizes::robot_contacts, this->out_.tau_robot);
+  check(this->controller_->human_dynamics(), Sizes::human_contacts, this->out_.tau_human);
+}
+
 TYPED_TEST_P(ControllerTest, TorqueMinimisationBeatsFeasibleAlternatives) {
   using Sizes = control::CoupledSizes<typename TypeParam::S>;
   constexpr int nf = Sizes::n_wrench;
@@ -262,6 +302,7 @@ REGISTER_TYPED_TEST_SUITE_P(ControllerTest, FindsTheArmJointsByName,
                             FailedQpHoldsTheLastTorquesForBoundedTicks,
                             HoldingStillBalancesEveryAgentInsideTheCones,
                             TorqueMinimisationBeatsFeasibleAlternatives,
+                            TheTorquesGiveEveryContactItsConstrainedAcceleration,
                             DisplacedBoxGetsTheCommandedAcceleration,
                             RejectsNonFiniteInputAndBadParameters,
                             PsiFollowsThePersonsHandsUpAndDown);

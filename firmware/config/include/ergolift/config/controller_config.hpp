@@ -42,6 +42,7 @@ control::ControllerParameters<S> controller_parameters(
                                 "'");
     p.cones[i] = control::ConeParameters{c.friction, c.torsional_friction, c.min_normal_force,
                                          c.sole_x[0], c.sole_x[1], c.sole_y[0], c.sole_y[1]};
+    p.point_grasp[i] = c.kind == codegen::ContactKind::grasp && c.point_hold;
     if (c.kind == codegen::ContactKind::grasp)
       p.R_handle_cone[i] =
           Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), -c.normal).toRotationMatrix();

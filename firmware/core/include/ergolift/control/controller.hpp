@@ -149,9 +149,15 @@ class CollaborativeController {
     return n > 0 ? Eigen::Vector3d(sum / n) : Eigen::Vector3d::Zero();
   }
 
-  // The robot's CoM at joint positions s with the anchor foot at its captured pose
-  // (Assumption 1 of the paper: one foot keeps its pose across the references).
-  Eigen::Vector3d desired_com(const RobotJoints& s) noexcept;
+  // The reference posture at psi placed with the anchor foot at its captured pose
+  // (Assumption 1 of the paper: one foot keeps its pose across the references): forward
+  // kinematics into ws_reference_, and the base pose. The CoM and hands below read it.
+  Eigen::Isometry3d place_reference(double psi) noexcept;
+  Eigen::Vector3d reference_com(const Eigen::Isometry3d& X_IB) const noexcept {
+    return X_IB * rbd::center_of_mass<Robot>(ws_reference_);
+  }
+  // The robot hands of the hand pairs (3 rows each) in the placed reference.
+  Eigen::Matrix<double, 6, 1> reference_hands(const Eigen::Isometry3d& X_IB) const noexcept;
 
   // Trajectory advancement: psi follows the person's hands with the robot's hands.
   void advance(Outputs& out) noexcept;
@@ -192,6 +198,8 @@ class CollaborativeController {
   std::array<ConeVector, nc> cone_d_{};
   std::array<bool, nc> is_grasp_{};
   std::array<int, nc> handle_frame_{};
+  std::array<bool, ncR> point_robot_{};  // per agent contact: a point grasp
+  std::array<bool, ncH> point_human_{};
   std::array<int, ncR> robot_frames_{};
   std::array<int, ncH> human_frames_{};
 
@@ -248,6 +256,12 @@ ControllerStatus CollaborativeController<S>::configure(const Parameters& p, Cloc
   problem_.l.setConstant(-std::numeric_limits<double>::infinity());
   problem_.lx.setConstant(-std::numeric_limits<double>::infinity());
   problem_.ux.setConstant(std::numeric_limits<double>::infinity());
+  // A point grasp transmits no moment: its moment variables are held at zero.
+  for (int i = 0; i < nc; ++i)
+    if (p.point_grasp[i])
+      for (int j = 3; j < 6; ++j) problem_.lx(6 * i + j) = problem_.ux(6 * i + j) = 0.0;
+  for (int k = 0; k < ncR; ++k) point_robot_[k] = p.point_grasp[Sizes::robot_contacts[k]];
+  for (int k = 0; k < ncH; ++k) point_human_[k] = p.point_grasp[Sizes::human_contacts[k]];
   for (int k = 0; k < ncR; ++k) robot_frames_[k] = S::contacts[Sizes::robot_contacts[k]].frame;
   for (int k = 0; k < ncH; ++k) human_frames_[k] = S::contacts[Sizes::human_contacts[k]].frame;
   configured_ = true;
@@ -259,16 +273,20 @@ ControllerStatus CollaborativeController<S>::activate(const Inputs& in, double p
   if (!configured_) return ControllerStatus::not_configured;
   if (!finite(in) || !update_dynamics(in)) return ControllerStatus::invalid_state;
   advancement_.reset(psi0);
-  for (int h = 0; h < 2; ++h) {
-    const auto [r, m] = p_.hand_pairs[h];
-    if (r < 0) continue;
-    hand_offset_[h] = contact_position(r) - contact_position(m);
-  }
   p_object_offset_ = obj_.ws.p_IB[0] - human_hands_midpoint();
   R_object_des_ = in.q_object.R_IB;
   // The anchor foot: the robot's first foot contact keeps its pose in the references.
   X_I_anchor_ = robot_.X_IC[anchor_k_];
-  p_com_des_prev_ = desired_com(advancement_.desired(advancement_.psi()));
+  const Eigen::Isometry3d X_IB_ref = place_reference(advancement_.psi());
+  p_com_des_prev_ = reference_com(X_IB_ref);
+  // The offsets from the person's hands to the reference's hands, so that psi0 is where
+  // the advancement starts at rest.
+  const Eigen::Matrix<double, 6, 1> p_ref = reference_hands(X_IB_ref);
+  for (int h = 0; h < 2; ++h) {
+    const auto [r, m] = p_.hand_pairs[h];
+    if (r < 0) continue;
+    hand_offset_[h] = p_ref.template segment<3>(3 * h) - contact_position(m);
+  }
   last_tau_.setZero();
   failed_ticks_ = 0;
   warm_ = false;
@@ -335,32 +353,50 @@ bool CollaborativeController<S>::update_dynamics(const Inputs& in) noexcept {
 }
 
 template <class S>
-Eigen::Vector3d CollaborativeController<S>::desired_com(const RobotJoints& s) noexcept {
+Eigen::Isometry3d CollaborativeController<S>::place_reference(double psi) noexcept {
   rbd::Configuration<Robot> q;
-  q.s = s;
+  q.s = advancement_.desired(psi);
   rbd::forward_kinematics<Robot>(q, ws_reference_);
   const Eigen::Isometry3d X_B_anchor =
       rbd::frame_pose<Robot>(ws_reference_, robot_frames_[anchor_k_]);
-  const Eigen::Isometry3d X_IB = X_I_anchor_ * X_B_anchor.inverse();
-  return X_IB * rbd::center_of_mass<Robot>(ws_reference_);
+  return X_I_anchor_ * X_B_anchor.inverse();
+}
+
+template <class S>
+Eigen::Matrix<double, 6, 1> CollaborativeController<S>::reference_hands(
+    const Eigen::Isometry3d& X_IB) const noexcept {
+  Eigen::Matrix<double, 6, 1> p = Eigen::Matrix<double, 6, 1>::Zero();
+  for (int h = 0; h < 2; ++h) {
+    const int r = p_.hand_pairs[h][0];
+    if (r < 0) continue;
+    p.template segment<3>(3 * h) =
+        X_IB * rbd::frame_pose<Robot>(ws_reference_, robot_frames_[local_index(r)]).translation();
+  }
+  return p;
 }
 
 template <class S>
 void CollaborativeController<S>::advance(Outputs& out) noexcept {
-  Eigen::Matrix<double, 6, njR> J_s = Eigen::Matrix<double, 6, njR>::Zero();
-  Eigen::Matrix<double, 6, 1> p = Eigen::Matrix<double, 6, 1>::Zero(), p_des = p, p_dot_des = p;
-  for (int h = 0; h < 2; ++h) {
-    const auto [r, m] = p_.hand_pairs[h];
+  // The hands along the reference path: p(psi) and its tangent a = dp/dpsi. The path is
+  // linear in s on each segment, so a one-sided difference inside the segment is its
+  // derivative up to O(h) (h = 1e-6 of a segment: rounding 1e-10 m, curvature below that).
+  const double psi = advancement_.psi();
+  const int seg = advancement_.segment(psi);
+  constexpr double h = 1e-6;
+  const double psi_b = psi + h <= seg + 1 ? psi + h : psi - h;
+  const Eigen::Matrix<double, 6, 1> p_b = reference_hands(place_reference(psi_b));
+  const Eigen::Matrix<double, 6, 1> p = reference_hands(place_reference(psi));
+  const Eigen::Matrix<double, 6, 1> a = (p_b - p) / (psi_b - psi);
+  Eigen::Matrix<double, 6, 1> p_des = p, p_dot_des = Eigen::Matrix<double, 6, 1>::Zero();
+  for (int hp = 0; hp < 2; ++hp) {
+    const auto [r, m] = p_.hand_pairs[hp];
     if (r < 0) continue;
-    const int kr = local_index(r), km = local_index(m);
-    J_s.template middleRows<3>(3 * h) =
-        robot_.J.template block<3, njR>(6 * kr, Robot::nv - njR);
-    p.template segment<3>(3 * h) = robot_.X_IC[kr].translation();
-    p_des.template segment<3>(3 * h) = human_.X_IC[km].translation() + hand_offset_[h];
-    p_dot_des.template segment<3>(3 * h) =
+    const int km = local_index(m);
+    p_des.template segment<3>(3 * hp) = human_.X_IC[km].translation() + hand_offset_[hp];
+    p_dot_des.template segment<3>(3 * hp) =
         human_.J.template block<3, Human::nv>(6 * km, 0) * nu_human_;
   }
-  advancement_.step(J_s, p, p_des, p_dot_des, p_.period);
+  advancement_.step(a, p, p_des, p_dot_des, p_.period);
   s_des_ = advancement_.desired(advancement_.psi());
   s_dot_des_ = advancement_.desired_rate();
   out.psi = advancement_.psi();
@@ -377,10 +413,10 @@ void CollaborativeController<S>::assemble_cost(const Inputs& in) noexcept {
   tau0_human_ = human_.h.template tail<njH>();  // gravity compensation model
   torque_robot_.update(robot_, Sizes::robot_contacts, Sizes::reaching_robot, obj_.J_handle,
                        obj_.Jdot_nu_handle,
-                       obj_acc_.P, obj_acc_.p, tau0_robot_, p_.pinv_damping);
+                       obj_acc_.P, obj_acc_.p, tau0_robot_, p_.pinv_damping, point_robot_);
   torque_human_.update(human_, Sizes::human_contacts, Sizes::reaching_human, obj_.J_handle,
                        obj_.Jdot_nu_handle,
-                       obj_acc_.P, obj_acc_.p, tau0_human_, p_.pinv_damping);
+                       obj_acc_.P, obj_acc_.p, tau0_human_, p_.pinv_damping, point_human_);
 
   auto& H = problem_.H;
   auto& g = problem_.g;
@@ -409,7 +445,7 @@ void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) 
   // Robot: L̇* = L̇_des − K_d (L − L_des), L_des from the posture reference.
   const Eigen::Vector3d p_G = rbd::center_of_mass<Robot>(robot_.ws);
   const Vector6d L = rbd::centroidal_momentum<Robot>(robot_.ws, nu_robot_);
-  const Eigen::Vector3d p_G_des = desired_com(s_des_);
+  const Eigen::Vector3d p_G_des = reference_com(place_reference(advancement_.psi()));
   const Eigen::Vector3d v_G_des = (p_G_des - p_com_des_prev_) / p_.period;
   p_com_des_prev_ = p_G_des;
   Vector6d L_des = Vector6d::Zero();

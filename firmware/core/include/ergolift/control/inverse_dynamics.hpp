@@ -124,13 +124,15 @@ struct AgentTorqueMap {
 
   // `contacts` maps this agent's k-th contact to its global index, `reaching` lists the
   // reaching contacts (global indices, ascending, a superset of `contacts`); `tau0_const`
-  // is h_s − (postural feedback), the constant part of τ_0.
+  // is h_s − (postural feedback), the constant part of τ_0; `point_rows` marks the agent's
+  // contacts held at a point.
   void update(const AgentDynamics<Model, NCa>& dyn, const std::array<int, NCa>& contacts,
               const std::array<int, NCr>& reaching,
               const std::array<Eigen::Matrix<double, 6, 6>, NC>& J_handle,
               const std::array<Vector6d, NC>& Jdot_nu_handle,
               const Eigen::Matrix<double, 6, nf>& P_o, const Vector6d& p_o,
-              const Eigen::Matrix<double, nj, 1>& tau0_const, double damping) noexcept {
+              const Eigen::Matrix<double, nj, 1>& tau0_const, double damping,
+              const std::array<bool, NCa>& point_rows) noexcept {
     reaching_ = reaching;
     G.noalias() = dyn.J * dyn.Minv_JT;
     Lambda = dyn.Minv_JT.template bottomRows<nj>().transpose();
@@ -153,6 +155,14 @@ struct AgentTorqueMap {
     b0.noalias() += dyn.J * dyn.Minv_h;
     b0.noalias() += J_obj * p_o;
 
+    // A point hold constrains the hand's position only: its rotational rows leave Λ τ = b.
+    // Zero rows drop out of the damped pseudo-inverse exactly (their columns of Λ† are 0).
+    for (int k = 0; k < NCa; ++k)
+      if (point_rows[k]) {
+        Lambda.template middleRows<3>(6 * k + 3).setZero();
+        Br.template middleRows<3>(6 * k + 3).setZero();
+        b0.template segment<3>(6 * k + 3).setZero();
+      }
     damped_pseudo_inverse(Lambda, damping, Lambda_pinv);
     // T = E + Λ†(B − Λ E), E non-zero on the own columns only.
     Lambda_E_own.noalias() = Lambda * E_own;

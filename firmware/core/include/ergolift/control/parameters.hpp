@@ -55,6 +55,10 @@ struct ControllerParameters {
     return R;
   }();
 
+  // Grasps held at a point (the hand free to turn on the handle): their moments are zero
+  // and their rotational constraint rows are dropped from the agent's Λ.
+  std::array<bool, Sizes::n_contacts> point_grasp{};
+
   // Trajectory advancement.
   double advancement_gain = 3000.0;     // K_track
   double advancement_max_step = 0.5;    // largest change of psi in one tick

@@ -3,8 +3,17 @@
 // robot's joint reference along the piecewise-linear path through the reference postures
 //   s_des(psi) = s_i + Δs_i (psi - i),   i <= psi < i + 1,   Δs_i = s_{i+1} - s_i,
 // with the right derivative  s_dot_des = Δs_i psi_dot. psi_dot is the least-squares
-// solution of  J_s Δs psi_dot = p_dot*,  p_dot* = p_dot_des + K_track (p_des - p),
-// the robot hands' positions following the person's hands plus an offset.
+// solution of  a psi_dot = p_dot*,  p_dot* = p_dot_des + K (p_des - p),  where p is where
+// the robot's hands are in the reference posture at psi and a = dp/dpsi (the paper's
+// J_s Δs): the reference hands follow the person's hands plus an offset.
+//
+// p is the reference's, not the measured hands': the robot's hands hold the object, which
+// follows the person's hands, so the measured hands track p_des to within the grasps'
+// compliance whatever psi is, and K_track times that compliance (3000 × 1 mm = 3 m/s)
+// would drive psi instead of the person's motion. On the reference the loop is the first-
+// order system ė = −K e along a, whose explicit Euler step diverges for K Δt > 2 (the
+// paper's 3000 at 1 kHz gives 3); the step uses the exact decay over one period instead,
+// K_eff = (1 − exp(−K Δt)) / Δt, which equals K for K Δt ≪ 1 and is stable for every K.
 // (The paper prints the segment as s_i + Δs_i (psi - i - 1); the path through the postures
 // is the one above, which is continuous.)
 #include <algorithm>
@@ -20,7 +29,6 @@ class TrajectoryAdvancement {
  public:
   using Joints = Eigen::Matrix<double, NJ, 1>;
   using TaskVector = Eigen::Matrix<double, NTask, 1>;
-  using TaskJacobian = Eigen::Matrix<double, NTask, NJ>;
 
   // Postures s_0 ... s_{n-1}; psi ranges over [0, n - 1].
   bool configure(const std::array<Joints, MaxPostures>& postures, int n_postures, double gain,
@@ -65,18 +73,18 @@ class TrajectoryAdvancement {
 
   Joints desired_rate() const noexcept { return delta(psi_) * psi_dot_; }
 
-  // One tick: J_s (hand position rows, joint columns, at the current configuration), the
-  // hands' positions p, their desired positions and velocities. Returns psi_dot.
-  double step(const TaskJacobian& J_s, const TaskVector& p, const TaskVector& p_des,
+  // One tick: the tangent a = dp/dpsi of the hands' positions p along the path at psi,
+  // their desired positions and velocities. Returns psi_dot.
+  double step(const TaskVector& a, const TaskVector& p, const TaskVector& p_des,
               const TaskVector& p_dot_des, double dt) noexcept {
     if (n_ < 2 || !(dt > 0.0)) {
       psi_dot_ = 0.0;
       return 0.0;
     }
-    const TaskVector a = J_s * delta(psi_);
-    const TaskVector p_dot_star = p_dot_des + gain_ * (p_des - p);
+    const double gain = -std::expm1(-gain_ * dt) / dt;
+    const TaskVector p_dot_star = p_dot_des + gain * (p_des - p);
     const double aa = a.squaredNorm();
-    double rate = aa > 1e-12 ? a.dot(p_dot_star) / aa : 0.0;  // (J_s Δs)† p_dot*
+    double rate = aa > 1e-12 ? a.dot(p_dot_star) / aa : 0.0;  // a† p_dot*
     if (!std::isfinite(rate)) rate = 0.0;
     const double step = std::clamp(rate * dt, -max_step_, max_step_);
     const double next = std::clamp(psi_ + step, 0.0, psi_max());
