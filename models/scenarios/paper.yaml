@@ -34,7 +34,9 @@ agents:
     base: box
 
 # Feet against the ground (closed-form contact wrench cone of the sole rectangle) and hands
-# against the box handles (grasp cone with a minimum compression into the box).
+# against the box handles (grasp cone with a minimum compression into the box). The robot
+# holds the handles at a point (README.md, "Grasps"): with rigid grasps its 24 contact rows
+# would exceed its 22 joints and leave the postural task no null space.
 contacts:
   - {name: robot_left_foot, type: foot, agent: robot, frame: l_sole,
      friction: 0.3333333333333333, torsional_friction: 0.013333333333333334,
@@ -43,11 +45,11 @@ contacts:
      friction: 0.3333333333333333, torsional_friction: 0.013333333333333334,
      min_normal_force: 10.0, sole: {x: [-0.07, 0.12], y: [-0.05, 0.045]}}
   - {name: robot_left_hand, type: grasp, agent: robot, frame: l_hand,
-     object: {agent: object, frame: robot_left_handle},
+     object: {agent: object, frame: robot_left_handle}, hold: point,
      friction: 0.3333333333333333, min_normal_force: 20.0,
      sole: {x: [-0.04, 0.04], y: [-0.01, 0.01]}, normal: [0, 0, 1]}
   - {name: robot_right_hand, type: grasp, agent: robot, frame: r_hand,
-     object: {agent: object, frame: robot_right_handle},
+     object: {agent: object, frame: robot_right_handle}, hold: point,
      friction: 0.3333333333333333, min_normal_force: 20.0,
      sole: {x: [-0.04, 0.04], y: [-0.01, 0.01]}, normal: [0, 0, 1]}
   - {name: human_left_foot, type: foot, agent: human, frame: l_sole,

@@ -4,8 +4,8 @@
 //
 // What holds today is asserted below: the robot and the person hold the box at the low
 // posture (the first second of every built-in motion), directly and through the CAN stack.
-// The lift and the up-and-down motion fail about 1.3 s after the person starts moving (the
-// robot's centre of pressure reaches its heels 0.6 s in, then it tips;
+// The lift and the up-and-down motion fail about 1.9 s after the person starts moving (the
+// robot's centre of pressure reaches its heels 0.5 s in, then it tips;
 // host/sim/loop/README.md); their tests are kept, disabled, with the paper's thresholds so
 // that they can be enabled as they are met.
 #include <gtest/gtest.h>
@@ -57,7 +57,7 @@ TEST(SimAcceptance, HoldsTheBoxAtTheLowPosture) {
   // The QP plans the paper's 20 N; the simulated welds see less (about 16 N here): the
   // squeeze is shared with the person's kinematic welds.
   EXPECT_GE(r.planned_compression_min, 20.0 - 1e-6);
-  EXPECT_GT(r.compression_min, 5.0);
+  EXPECT_GE(r.compression_min, 20.0);  // the paper's grasp compression, in simulation too
   EXPECT_FALSE(r.torque_limit_exceeded);
   EXPECT_GT(r.cop_margin_min, 0.02);
   EXPECT_EQ(r.qp_failed_ticks, 0);
@@ -66,7 +66,7 @@ TEST(SimAcceptance, HoldsTheBoxAtTheLowPosture) {
 }
 
 // Disabled until the closed loop keeps the robot upright: in both motions the robot's centre
-// of pressure reaches its heels about 0.6 s after the person's hands start to rise and the
+// of pressure reaches its heels about 0.5 s after the person's hands start to rise and the
 // robot tips over (host/sim/loop/README.md has the measured run). These two tests are the
 // paper's acceptance figures; enable them with the fix.
 // The same hold with the robot's joints through the robot computer's CAN stack (DriveMaster,

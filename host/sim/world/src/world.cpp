@@ -199,7 +199,7 @@ World::World(const codegen::Scenario& scenario, const std::vector<codegen::Model
          << "\" solimp=\""
          << numbers({opt.weld_solimp[0], opt.weld_solimp[1], opt.weld_solimp[2],
                      opt.weld_solimp[3], opt.weld_solimp[4]})
-         << "\"/>\n";
+         << "\"" << (c.point_hold ? " torquescale=\"" + numbers({opt.point_hold_torquescale}) + "\"" : std::string()) << "/>\n";
       grasps_.push_back(gw);
     }
     eq << "</equality>\n";

@@ -104,6 +104,7 @@ class PosturePlanner {
                                 .toRotationMatrix();
       else
         R_handle_cone_[i].setIdentity();
+      point_hold_[i] = c.kind == codegen::ContactKind::grasp && c.point_hold;
       const auto& t = S::contacts[i];
       agent_index_[i] = t.agent == control::Agent::robot ? robot_.add_contact(t.frame)
                                                           : human_.add_contact(t.frame);
@@ -520,6 +521,9 @@ class PosturePlanner {
         ub[c + k] = 2.5;
       }
     }
+    for (int i = 0; i < nc; ++i)  // a point hold transmits no moment
+      if (point_hold_[i])
+        for (int k = 3; k < 6; ++k) lb[ixW + 6 * i + k] = ub[ixW + 6 * i + k] = 0.0;
     for (int j = 0; j < Robot::n_joints; ++j) {
       lb[6 + j] = Robot::joint_limits[j].lower;
       ub[6 + j] = Robot::joint_limits[j].upper;
@@ -650,6 +654,7 @@ class PosturePlanner {
   std::array<control::ConeVector, nc> cone_d_;
   std::array<Eigen::Matrix<double, 19, 6>, nc> cone_I_;
   std::array<Eigen::Matrix3d, nc> R_handle_cone_, R_cone_;
+  std::array<bool, nc> point_hold_{};
   std::array<Eigen::Isometry3d, nc> X_handle_, X_foot_;
   Eigen::Isometry3d X_box_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d c_box_ = Eigen::Vector3d::Zero();
