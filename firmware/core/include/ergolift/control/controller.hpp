@@ -407,8 +407,22 @@ void CollaborativeController<S>::advance(Outputs& out) noexcept {
 template <class S>
 void CollaborativeController<S>::assemble_cost(const Inputs& in) noexcept {
   obj_acc_.update(obj_, is_grasp_);
-  const RobotJoints post = p_.postural_kp * (s_robot_ - s_des_) +
-                           p_.postural_kd * (nu_robot_.template tail<njR>() - s_dot_des_);
+  // The postural feedback is weighted by M̄ = M_ss − M_sb M_bb⁻¹ M_bs, the joint-space
+  // inertia of the floating-base robot, so that K_p and K_d act as acceleration gains on
+  // light and heavy links alike. Unweighted, in the null space of the point holds, the
+  // paper's gains lost the grip within 0.1 s of the simulated hold, and a tenth of them let
+  // the arms swing into the shoulder's singularity during the lift. Nava et al. (2016),
+  // which the paper cites for this task, show that the unweighted task can make the zero
+  // dynamics unstable.
+  const RobotJoints e = p_.postural_kp * (s_robot_ - s_des_) +
+                        p_.postural_kd * (nu_robot_.template tail<njR>() - s_dot_des_);
+  const auto& M = robot_.M;
+  const Eigen::Matrix<double, 6, njR> Mbs = M.template topRightCorner<6, njR>();
+  Eigen::Matrix<double, njR, njR> M_bar = M.template bottomRightCorner<njR, njR>();
+  const Eigen::Matrix<double, 6, 6> Mbb = M.template topLeftCorner<6, 6>();
+  M_bar.noalias() -= Mbs.transpose() * Mbb.llt().solve(Mbs);
+  RobotJoints post;
+  post.noalias() = M_bar * e;
   tau0_robot_ = robot_.h.template tail<njR>() - post;
   tau0_human_ = human_.h.template tail<njH>();  // gravity compensation model
   torque_robot_.update(robot_, Sizes::robot_contacts, Sizes::reaching_robot, obj_.J_handle,

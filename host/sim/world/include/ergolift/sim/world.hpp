@@ -14,11 +14,12 @@
 //   - each robot grasp: a soft weld (<equality><weld>) between the hand's MuJoCo body and
 //     the box, anchored at the handle frame, holding the hand–box relative pose of the
 //     initial state (no initial violation). A grasp with `hold: point` gets the weld's
-//     torquescale = WorldOptions::point_hold_torquescale (0.1): its rotational rows are
-//     weighted by a tenth, a hand that turns on the handle against a soft wrist and grip.
-//     The controller models the hold as moment-free. With 0 (a pure point constraint) the
-//     1 s hold oscillated in its first 0.1 s and lost the grip (compression −3.7 N, CoP
-//     margin 0.03 mm; 0.1 gave 29 N and 47 mm, 1 a rigid weld);
+//     torquescale = WorldOptions::point_hold_torquescale (0: its rotational rows vanish,
+//     the handle point stays on the hand and the hand turns freely about it, as the
+//     controller assumes; MuJoCo 2.2.2's connect would take its second anchor from qpos0,
+//     which is not the scene's initial state). With 0.1 the hand's small rotational
+//     stiffness, which the controller does not model, put 30 N between the robot's planned
+//     and simulated grasp forces within 0.5 s of the lift, and the robot tipped;
 //   - each human grasp: a mocap body that the loop moves to the person's hand frame, welded
 //     to the box the same way. The person is not simulated: their configuration comes from
 //     the motion; only their hands act on the box, kinematically, through these welds.
@@ -52,7 +53,7 @@ struct WorldOptions {
                                                       // compliance: a larger time constant
                                                       // is a softer grip)
   std::array<double, 5> weld_solimp{0.9, 0.95, 0.001, 0.5, 2.0};
-  double point_hold_torquescale = 0.1;  // rotational weight of a point hold's weld
+  double point_hold_torquescale = 0.0;  // rotational weight of a point hold's weld
 };
 
 // The state the world starts from (the robot at rest, the box, the person's hand poses).
