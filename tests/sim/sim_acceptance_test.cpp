@@ -4,9 +4,9 @@
 //
 // What holds today is asserted below: the robot and the person hold the box at the low
 // posture (the first second of every built-in motion), directly and through the CAN stack.
-// The lift and the up-and-down motion fail about 1.9 s after the person starts moving (the
-// robot's centre of pressure reaches its heels 0.5 s in, then it tips;
-// host/sim/loop/README.md); their tests are kept, disabled, with the paper's thresholds so
+// The lift runs to its end but a robot foot leaves the ground for a tick at short events
+// and the torques exceed the drives' limits; the up-and-down motion falls at 6.96 s
+// (host/sim/loop/README.md). Their tests are kept, disabled, with the paper's thresholds so
 // that they can be enabled as they are met.
 #include <gtest/gtest.h>
 
@@ -65,9 +65,9 @@ TEST(SimAcceptance, HoldsTheBoxAtTheLowPosture) {
   EXPECT_LT(r.human_torque_rms, r.human_torque_rms_alone);
 }
 
-// Disabled until the closed loop keeps the robot upright: in both motions the robot's centre
-// of pressure reaches its heels about 0.5 s after the person's hands start to rise and the
-// robot tips over (host/sim/loop/README.md has the measured run). These two tests are the
+// Disabled until the closed loop meets them: the lift loses a foot's contact for a tick at
+// short events and exceeds the torque limits, the up-and-down motion falls
+// (host/sim/loop/README.md has the measured runs). These two tests are the
 // paper's acceptance figures; enable them with the fix.
 // The same hold with the robot's joints through the robot computer's CAN stack (DriveMaster,
 // packed CAN FD commands, simulated CiA 402 drives on the in-memory bus): one cycle of
