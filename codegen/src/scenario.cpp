@@ -201,6 +201,7 @@ const std::map<std::string, std::vector<double>>& default_parameters() {
       {"torque_weight_robot", {1}},
       {"torque_weight_human", {1}},
       {"human_foot_wrench_weight", {1}},
+      {"wrench_regularization", {1e-6}},
       {"advancement_gain", {3000}},
       {"advancement_max_step", {0.5}},
       {"reference_heights", {0.35, 0.75}},

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "ergolift/config/standing_scene.hpp"
 
@@ -220,6 +221,24 @@ TYPED_TEST_P(ControllerTest, RejectsNonFiniteInputAndBadParameters) {
   EXPECT_EQ(other.tick(in, out), control::TickStatus::not_active);
 }
 
+// A regularisation that would leave the QP's Hessian singular is refused with one line.
+TYPED_TEST_P(ControllerTest, RefusesANonPositiveWrenchRegularization) {
+  using S = typename TypeParam::S;
+  codegen::Scenario s = this->scenario_;
+  for (const double v : {0.0, -1e-6}) {
+    s.parameters["wrench_regularization"] = {v};
+    try {
+      (void)config::controller_parameters<S>(s, {this->scene_.inputs.q_robot.s});
+      ADD_FAILURE() << "accepted " << v;
+    } catch (const codegen::InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(s.path + ": parameters.wrench_regularization: must be positive ("),
+                std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+}
+
 TYPED_TEST_P(ControllerTest, PsiFollowsThePersonsHandsUpAndDown) {
   using S = typename TypeParam::S;
   // Two postures: the current one and one with the hands 25 cm higher.
@@ -305,6 +324,7 @@ REGISTER_TYPED_TEST_SUITE_P(ControllerTest, FindsTheArmJointsByName,
                             TheTorquesGiveEveryContactItsConstrainedAcceleration,
                             DisplacedBoxGetsTheCommandedAcceleration,
                             RejectsNonFiniteInputAndBadParameters,
+                            RefusesANonPositiveWrenchRegularization,
                             PsiFollowsThePersonsHandsUpAndDown);
 
 }  // namespace ergolift::test

@@ -56,6 +56,10 @@ control::ControllerParameters<S> controller_parameters(
   p.torque_weight_robot = s.parameter("torque_weight_robot");
   p.torque_weight_human = s.parameter("torque_weight_human");
   p.human_foot_wrench_weight = s.parameter("human_foot_wrench_weight");
+  p.wrench_regularization = s.parameter("wrench_regularization");
+  if (!(p.wrench_regularization > 0.0) || !std::isfinite(p.wrench_regularization))
+    throw codegen::InputError(s.path + ": parameters.wrench_regularization: must be positive (" +
+                              std::to_string(p.wrench_regularization) + ")");
   p.advancement_gain = s.parameter("advancement_gain");
   p.advancement_max_step = s.parameter("advancement_max_step");
   if (s.parameters.count("robot_com_gain")) p.robot_com_gain = fixed_vector<3>(s, "robot_com_gain");
