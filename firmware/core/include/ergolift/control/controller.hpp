@@ -224,6 +224,7 @@ class CollaborativeController {
   Eigen::Matrix3d R_object_des_ = Eigen::Matrix3d::Identity();
   Eigen::Isometry3d X_I_anchor_ = Eigen::Isometry3d::Identity();
   Eigen::Vector3d p_com_des_prev_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 6, 1> p_hands_ref_ = Eigen::Matrix<double, 6, 1>::Zero();  // at psi
 
   typename Solver::ProblemType problem_;
   typename Solver::ResultType result_;
@@ -281,11 +282,11 @@ ControllerStatus CollaborativeController<S>::activate(const Inputs& in, double p
   p_com_des_prev_ = reference_com(X_IB_ref);
   // The offsets from the person's hands to the reference's hands, so that psi0 is where
   // the advancement starts at rest.
-  const Eigen::Matrix<double, 6, 1> p_ref = reference_hands(X_IB_ref);
+  p_hands_ref_ = reference_hands(X_IB_ref);
   for (int h = 0; h < 2; ++h) {
     const auto [r, m] = p_.hand_pairs[h];
     if (r < 0) continue;
-    hand_offset_[h] = p_ref.template segment<3>(3 * h) - contact_position(m);
+    hand_offset_[h] = p_hands_ref_.template segment<3>(3 * h) - contact_position(m);
   }
   last_tau_.setZero();
   failed_ticks_ = 0;
@@ -384,8 +385,9 @@ void CollaborativeController<S>::advance(Outputs& out) noexcept {
   const int seg = advancement_.segment(psi);
   constexpr double h = 1e-6;
   const double psi_b = psi + h <= seg + 1 ? psi + h : psi - h;
+  // p(psi) was placed when psi was last set (activate() or the last assemble_tasks()).
+  const Eigen::Matrix<double, 6, 1>& p = p_hands_ref_;
   const Eigen::Matrix<double, 6, 1> p_b = reference_hands(place_reference(psi_b));
-  const Eigen::Matrix<double, 6, 1> p = reference_hands(place_reference(psi));
   const Eigen::Matrix<double, 6, 1> a = (p_b - p) / (psi_b - psi);
   Eigen::Matrix<double, 6, 1> p_des = p, p_dot_des = Eigen::Matrix<double, 6, 1>::Zero();
   for (int hp = 0; hp < 2; ++hp) {
@@ -459,7 +461,9 @@ void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) 
   // Robot: L̇* = L̇_des − K_d (L − L_des), L_des from the posture reference.
   const Eigen::Vector3d p_G = rbd::center_of_mass<Robot>(robot_.ws);
   const Vector6d L = rbd::centroidal_momentum<Robot>(robot_.ws, nu_robot_);
-  const Eigen::Vector3d p_G_des = reference_com(place_reference(advancement_.psi()));
+  const Eigen::Isometry3d X_IB_ref = place_reference(advancement_.psi());
+  const Eigen::Vector3d p_G_des = reference_com(X_IB_ref);
+  p_hands_ref_ = reference_hands(X_IB_ref);  // the next tick's p(psi)
   const Eigen::Vector3d v_G_des = (p_G_des - p_com_des_prev_) / p_.period;
   p_com_des_prev_ = p_G_des;
   Vector6d L_des = Vector6d::Zero();
