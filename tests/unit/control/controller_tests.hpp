@@ -6,6 +6,8 @@
 // torque cost over feasible alternatives, and give the box the commanded acceleration.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include <random>
 #include <string>
 
@@ -151,6 +153,61 @@ TYPED_TEST_P(ControllerTest, TheTorquesGiveEveryContactItsConstrainedAcceleratio
   };
   check(this->controller_->robot_dynamics(), Sizes::robot_contacts, this->out_.tau_robot);
   check(this->controller_->human_dynamics(), Sizes::human_contacts, this->out_.tau_human);
+}
+
+// The robot's postural task is dynamically consistent: with a posture off its reference,
+// the joint accelerations that the torque map τ(f) = T f + t gives, projected M̄-orthogonally
+// onto the accelerations that null-space torques make (M̄⁻¹ ker Λ), are the projection of
+// the task's s̈_0 = −K_p (s − s_des) − K_d (ṡ − ṡ_des), whatever the wrenches f. Every
+// quantity is recomputed here with dense decompositions of the controller's M, J, h.
+TYPED_TEST_P(ControllerTest, TheRobotsNullSpaceRealisesThePosturalTaskWhateverTheWrenches) {
+  using S = typename TypeParam::S;
+  using Sizes = control::CoupledSizes<S>;
+  using Robot = typename S::Robot;
+  constexpr int nv = Robot::nv, nj = Robot::n_joints, nf = Sizes::n_wrench;
+  auto in = this->scene_.inputs;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  for (int j = 0; j < nj; ++j) in.q_robot.s(j) += 0.02 * normal(rng);
+  ASSERT_EQ(this->controller_->tick(in, this->out_), control::TickStatus::ok);
+  ASSERT_LT(std::abs(this->out_.psi_dot), 1e-9);  // so ṡ_des = 0
+  const auto& dyn = this->controller_->robot_dynamics();
+  const auto& map = this->controller_->robot_torque_map();
+  const auto& P = this->scene_.parameters;
+  const Eigen::MatrixXd M = dyn.M, Minv = M.inverse();
+  const Eigen::MatrixXd M_bar_inv = Minv.bottomRightCorner(nj, nj);
+  const Eigen::MatrixXd M_bar = M_bar_inv.inverse();
+  // Λ = J M⁻¹ B without the rotational rows of point holds, and its null space.
+  Eigen::MatrixXd J = dyn.J;
+  for (std::size_t k = 0; k < Sizes::robot_contacts.size(); ++k)
+    if (P.point_grasp[Sizes::robot_contacts[k]]) J.middleRows(6 * k + 3, 3).setZero();
+  const Eigen::MatrixXd Lambda = J * Minv.rightCols(nj);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Lambda, Eigen::ComputeFullV);
+  int rank = 0;
+  for (int i = 0; i < svd.singularValues().size(); ++i)
+    rank += svd.singularValues()(i) > 1e-8 * svd.singularValues()(0);
+  ASSERT_LT(rank, nj);
+  const Eigen::MatrixXd A = M_bar_inv * svd.matrixV().rightCols(nj - rank);
+  const Eigen::MatrixXd project = (A.transpose() * M_bar * A).ldlt().solve(A.transpose() * M_bar);
+  auto null_space_part = [&](const Eigen::Matrix<double, nf, 1>& f) {
+    Eigen::VectorXd gen = -dyn.h;
+    gen.tail(nj) += map.T * f + map.t;
+    for (std::size_t k = 0; k < Sizes::robot_contacts.size(); ++k)
+      gen += dyn.J.middleRows(6 * k, 6).transpose() * f.template segment<6>(6 * Sizes::robot_contacts[k]);
+    const Eigen::VectorXd s_ddot = (Minv * gen).tail(nj);
+    return Eigen::VectorXd(project * s_ddot);
+  };
+  const Eigen::VectorXd s_ddot_0 = -P.postural_kp * (in.q_robot.s - this->out_.s_des) -
+                                   P.postural_kd * in.nu_robot.tail(nj);
+  const Eigen::VectorXd expected = project * s_ddot_0;
+  ASSERT_GT(expected.norm(), 1e-3);
+  const double scale = expected.norm();
+  EXPECT_LT((null_space_part(this->out_.wrenches) - expected).norm(), 1e-6 * scale);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::Matrix<double, nf, 1> f;
+    for (int i = 0; i < nf; ++i) f(i) = 50.0 * normal(rng);
+    EXPECT_LT((null_space_part(f) - expected).norm(), 1e-6 * scale) << "trial " << trial;
+  }
 }
 
 TYPED_TEST_P(ControllerTest, TorqueMinimisationBeatsFeasibleAlternatives) {
@@ -322,6 +379,7 @@ REGISTER_TYPED_TEST_SUITE_P(ControllerTest, FindsTheArmJointsByName,
                             HoldingStillBalancesEveryAgentInsideTheCones,
                             TorqueMinimisationBeatsFeasibleAlternatives,
                             TheTorquesGiveEveryContactItsConstrainedAcceleration,
+                            TheRobotsNullSpaceRealisesThePosturalTaskWhateverTheWrenches,
                             DisplacedBoxGetsTheCommandedAcceleration,
                             RejectsNonFiniteInputAndBadParameters,
                             RefusesANonPositiveWrenchRegularization,

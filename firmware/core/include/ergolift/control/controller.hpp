@@ -409,13 +409,16 @@ void CollaborativeController<S>::advance(Outputs& out) noexcept {
 template <class S>
 void CollaborativeController<S>::assemble_cost(const Inputs& in) noexcept {
   obj_acc_.update(obj_, is_grasp_);
-  // The postural feedback is weighted by M̄ = M_ss − M_sb M_bb⁻¹ M_bs, the joint-space
-  // inertia of the floating-base robot, so that K_p and K_d act as acceleration gains on
-  // light and heavy links alike. Unweighted, in the null space of the point holds, the
-  // paper's gains lost the grip within 0.1 s of the simulated hold, and a tenth of them let
-  // the arms swing into the shoulder's singularity during the lift. Nava et al. (2016),
-  // which the paper cites for this task, show that the unweighted task can make the zero
-  // dynamics unstable.
+  // The robot's postural task asks for the joint accelerations s̈_0 = −K_p (s − s_des)
+  // − K_d (ṡ − ṡ_des), and the torque map realises them dynamically consistently
+  // (AgentTorqueMap with M̄ = M_ss − M_sb M_bb⁻¹ M_bs): of the accelerations the contacts
+  // allow, the null space gives the M̄-closest to s̈_0 (Gauss's least constraint), and the
+  // wrenches f cannot change them. The paper's form (τ_0 = h_s − J_sᵀ f − feedback, a
+  // Euclidean Λ†) lost the simulated grip within 0.1 s of the hold with the feedback
+  // unweighted; weighted by M̄ it lifted as this form does, but in the simulated up-and-down
+  // motion the robot's CoP reached the edge of its feet (3 µm inside, against 28 mm with
+  // this form). Nava et al. (2016), which the paper cites for this task, show that the zero
+  // dynamics of the unweighted task can be unstable.
   const RobotJoints e = p_.postural_kp * (s_robot_ - s_des_) +
                         p_.postural_kd * (nu_robot_.template tail<njR>() - s_dot_des_);
   const auto& M = robot_.M;
@@ -423,13 +426,12 @@ void CollaborativeController<S>::assemble_cost(const Inputs& in) noexcept {
   Eigen::Matrix<double, njR, njR> M_bar = M.template bottomRightCorner<njR, njR>();
   const Eigen::Matrix<double, 6, 6> Mbb = M.template topLeftCorner<6, 6>();
   M_bar.noalias() -= Mbs.transpose() * Mbb.llt().solve(Mbs);
-  RobotJoints post;
-  post.noalias() = M_bar * e;
-  tau0_robot_ = robot_.h.template tail<njR>() - post;
+  const RobotJoints s_ddot_0 = -e;
+  tau0_robot_.noalias() = M_bar * (robot_.Minv_h.template tail<njR>() + s_ddot_0);
   tau0_human_ = human_.h.template tail<njH>();  // gravity compensation model
   torque_robot_.update(robot_, Sizes::robot_contacts, Sizes::reaching_robot, obj_.J_handle,
                        obj_.Jdot_nu_handle,
-                       obj_acc_.P, obj_acc_.p, tau0_robot_, p_.pinv_damping, point_robot_);
+                       obj_acc_.P, obj_acc_.p, tau0_robot_, p_.pinv_damping, point_robot_, &M_bar);
   torque_human_.update(human_, Sizes::human_contacts, Sizes::reaching_human, obj_.J_handle,
                        obj_.Jdot_nu_handle,
                        obj_acc_.P, obj_acc_.p, tau0_human_, p_.pinv_damping, point_human_);

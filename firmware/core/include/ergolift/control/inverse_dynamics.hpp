@@ -72,6 +72,27 @@ inline void damped_pseudo_inverse(const Eigen::Matrix<double, R, C>& A, double d
   }
 }
 
+// The W⁻¹-weighted damped pseudo-inverse A# = W Aᵀ (A W Aᵀ + δI)⁻¹ (W symmetric positive
+// definite), which minimises ‖A x − y‖² + δ xᵀW⁻¹x; δ is `damping` relative to the mean
+// diagonal of A W Aᵀ. Zero rows of A give zero columns of A#.
+template <int R, int C>
+inline void weighted_damped_pseudo_inverse(const Eigen::Matrix<double, R, C>& A,
+                                           const Eigen::Matrix<double, C, C>& W, double damping,
+                                           Eigen::Matrix<double, C, R>& A_pinv) noexcept {
+  Eigen::Matrix<double, C, R> W_AT;
+  W_AT.noalias() = W * A.transpose();
+  Eigen::Matrix<double, R, R> gram;
+  gram.noalias() = A * W_AT;
+  gram.diagonal().array() += damping * std::max(gram.trace() / R, 1e-12);
+  Eigen::Matrix<double, R, detail::padded_columns(C), Eigen::RowMajor> X;
+  X.setZero();
+  X.template leftCols<C>() = W_AT.transpose();
+  Eigen::LLT<Eigen::Matrix<double, R, R>> llt(gram);
+  const Eigen::Matrix<double, R, R> L = llt.matrixL();
+  detail::cholesky_solve_rows(L, X);
+  A_pinv = X.template leftCols<C>().transpose();
+}
+
 // The object's acceleration as an affine map of the wrenches: ν̇_o = P_o f + p_o.
 template <class ObjectModel, int NC>
 struct ObjectAcceleration {
@@ -124,15 +145,23 @@ struct AgentTorqueMap {
 
   // `contacts` maps this agent's k-th contact to its global index, `reaching` lists the
   // reaching contacts (global indices, ascending, a superset of `contacts`); `tau0_const`
-  // is h_s − (postural feedback), the constant part of τ_0; `point_rows` marks the agent's
-  // contacts held at a point.
+  // is the constant part of τ_0; `point_rows` marks the agent's contacts held at a point.
+  //
+  // Without `M_bar` (the paper's form) τ_0 = tau0_const − J_sᵀ f and Λ† is Euclidean.
+  // With the joint-space inertia M̄ = M_ss − M_sb M_bb⁻¹ M_bs of a floating-base agent the
+  // split is dynamically consistent: Λ# = M̄ Λᵀ (Λ M̄ Λᵀ)⁻¹, whose joint accelerations
+  // (s̈ = M̄⁻¹ τ + [M⁻¹(Jᵀf − h)]_s) are M̄-orthogonal to every acceleration the null space
+  // can make, and τ_0 = M̄ (s̈_0 − [M⁻¹(Jᵀf − h)]_s) = tau0_const − M̄ [M⁻¹Jᵀ]_s f, with
+  // tau0_const = M̄ ([M⁻¹h]_s + s̈_0). The null space then gives the accelerations the
+  // M̄-closest to s̈_0 that the contacts allow, and the wrenches f cannot move it.
   void update(const AgentDynamics<Model, NCa>& dyn, const std::array<int, NCa>& contacts,
               const std::array<int, NCr>& reaching,
               const std::array<Eigen::Matrix<double, 6, 6>, NC>& J_handle,
               const std::array<Vector6d, NC>& Jdot_nu_handle,
               const Eigen::Matrix<double, 6, nf>& P_o, const Vector6d& p_o,
               const Eigen::Matrix<double, nj, 1>& tau0_const, double damping,
-              const std::array<bool, NCa>& point_rows) noexcept {
+              const std::array<bool, NCa>& point_rows,
+              const Eigen::Matrix<double, nj, nj>* M_bar = nullptr) noexcept {
     reaching_ = reaching;
     G.noalias() = dyn.J * dyn.Minv_JT;
     Lambda = dyn.Minv_JT.template bottomRows<nj>().transpose();
@@ -145,9 +174,11 @@ struct AgentTorqueMap {
       J_obj.template middleRows<6>(6 * k) = J_handle[i];
       b0.template segment<6>(6 * k) =
           -(dyn.Jdot_nu.template segment<6>(6 * k) - Jdot_nu_handle[i]);
-      E_own.template middleCols<6>(6 * k) =
-          -dyn.J.template block<6, nj>(6 * k, nv - nj).transpose();
+      if (!M_bar)
+        E_own.template middleCols<6>(6 * k) =
+            -dyn.J.template block<6, nj>(6 * k, nv - nj).transpose();
     }
+    if (M_bar) E_own.noalias() = -(*M_bar) * dyn.Minv_JT.template bottomRows<nj>();
     // B f + b0 with B = −G on the own columns plus J_obj P_o.
     Br.noalias() = J_obj * P_r;
     for (int k = 0; k < NCa; ++k)
@@ -163,7 +194,10 @@ struct AgentTorqueMap {
         Br.template middleRows<3>(6 * k + 3).setZero();
         b0.template segment<3>(6 * k + 3).setZero();
       }
-    damped_pseudo_inverse(Lambda, damping, Lambda_pinv);
+    if (M_bar)
+      weighted_damped_pseudo_inverse(Lambda, *M_bar, damping, Lambda_pinv);
+    else
+      damped_pseudo_inverse(Lambda, damping, Lambda_pinv);
     // T = E + Λ†(B − Λ E), E non-zero on the own columns only.
     Lambda_E_own.noalias() = Lambda * E_own;
     Rr = Br;
