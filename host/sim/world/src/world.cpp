@@ -169,6 +169,7 @@ World::World(const codegen::Scenario& scenario, const std::vector<codegen::Model
       const Eigen::Isometry3d X_OH = object.frames[fo].X_BF;  // handle in the box body
       std::string body1;
       Eigen::Isometry3d X_I1;
+      Eigen::Vector3d p_I_hand = Eigen::Vector3d::Zero();  // the hand frame's origin
       GraspWeld gw;
       gw.contact = c.name;
       gw.contact_index = i;
@@ -180,6 +181,7 @@ World::World(const codegen::Scenario& scenario, const std::vector<codegen::Model
         const int b = robot.frames[f].body;
         body1 = lr.mj_body[b];
         X_I1 = body_world_pose(d0.get(), ar.body[b]);
+        p_I_hand = X_I1 * (lr.X_BT[b].inverse() * robot.frames[f].X_BF).translation();
       } else if (c.agent == "human") {
         body1 = "mocap/" + c.name;
         X_I1 = init.X_I_human_hand[human_k++];
@@ -190,7 +192,11 @@ World::World(const codegen::Scenario& scenario, const std::vector<codegen::Model
       const Eigen::Quaterniond q(X_1O.rotation());
       // MuJoCo 2.2.2's weld: body2's anchor point (body2 frame) is held at relpose's position
       // in body1's frame, and body2's orientation at relpose's quaternion in body1's frame.
-      const Eigen::Vector3d a = X_OH.translation(), p = X_1O * a;
+      // A point hold pivots about the hand frame's origin, the point whose acceleration the
+      // controller constrains (the scene may leave it a little off the handle).
+      const Eigen::Vector3d a = c.point_hold && gw.robot ? Eigen::Vector3d(X_IO.inverse() * p_I_hand)
+                                                         : Eigen::Vector3d(X_OH.translation());
+      const Eigen::Vector3d p = X_1O * a;
       eq << "  <weld name=\"grasp/" << c.name << "\" body1=\"" << body1 << "\" body2=\"" << box_body
          << "\" anchor=\"" << numbers({a.x(), a.y(), a.z()}) << "\" relpose=\""
          << numbers({p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) << "\" solref=\""

@@ -14,12 +14,16 @@
 //   - each robot grasp: a soft weld (<equality><weld>) between the hand's MuJoCo body and
 //     the box, anchored at the handle frame, holding the hand–box relative pose of the
 //     initial state (no initial violation). A grasp with `hold: point` gets the weld's
-//     torquescale = WorldOptions::point_hold_torquescale (0: its rotational rows vanish,
-//     the handle point stays on the hand and the hand turns freely about it, as the
-//     controller assumes; MuJoCo 2.2.2's connect would take its second anchor from qpos0,
-//     which is not the scene's initial state). With 0.1 the hand's small rotational
-//     stiffness, which the controller does not model, put 30 N between the robot's planned
-//     and simulated grasp forces within 0.5 s of the lift, and the robot tipped;
+//     torquescale = WorldOptions::point_hold_torquescale (0: its rotational rows vanish and
+//     the hand turns freely about the anchor, as the controller assumes; MuJoCo 2.2.2's
+//     connect would take its second anchor from qpos0, which is not the scene's initial
+//     state), and its anchor is the hand frame's origin, the point whose acceleration the
+//     controller constrains: the scene leaves it up to 15 mm off the handle, and with the
+//     anchor at the handle that offset alone let a grasp pull instead of squeeze and a
+//     robot foot leave the ground in the lift (host/sim/loop/README.md). With a
+//     torquescale of 0.1 the hand's small rotational stiffness, which the controller does
+//     not model, put 30 N between the robot's planned and simulated grasp forces within
+//     0.5 s of the lift, and the robot tipped;
 //   - each human grasp: a mocap body that the loop moves to the person's hand frame, welded
 //     to the box the same way. The person is not simulated: their configuration comes from
 //     the motion; only their hands act on the box, kinematically, through these welds.
