@@ -97,56 +97,95 @@ struct StandingScene {
   }
 
   // The arm posture (same shoulder and elbow angle on both sides) that brings the hands
-  // closest to `reach` ahead of the base at height `height` above the soles.
+  // closest to `reach` ahead of the base at height `height` above the soles, with the
+  // elbows at least `elbow_margin` (rad) inside their limits: a straight arm is a
+  // singularity of the hand's position, about which a hand held at a point can buckle
+  // either way.
   template <class Model>
   static rbd::Configuration<Model> reach(const ArmJoints& arms, control::Agent agent, double ahead,
-                                         double height) {
-    rbd::Configuration<Model> best;
-    double best_cost = 1e9;
+                                         double height, double elbow_margin = 0.0) {
     rbd::Workspace<Model> ws;
+    rbd::Configuration<Model> q0;
+    // Every joint at zero, or at the limit nearest to zero where zero is outside.
+    for (int j = 0; j < Model::n_joints; ++j)
+      q0.s(j) = std::clamp(0.0, Model::joint_limits[j].lower, Model::joint_limits[j].upper);
+    auto posture = [&](double a, double e) {
+      rbd::Configuration<Model> q = q0;
+      for (int side = 0; side < 2; ++side) {
+        q.s(joint_index<Model>(arms.shoulder[side])) = a;
+        q.s(joint_index<Model>(arms.elbow[side])) = e;
+      }
+      return q;
+    };
+    auto admissible = [&](const rbd::Configuration<Model>& q) {
+      bool within = true;
+      for (int side = 0; side < 2; ++side) {
+        const auto& lim = Model::joint_limits[joint_index<Model>(arms.elbow[side])];
+        const double e = q.s(joint_index<Model>(arms.elbow[side]));
+        within = within && e >= lim.lower + elbow_margin && e <= lim.upper - elbow_margin;
+      }
+      for (int j = 0; j < Model::n_joints; ++j)
+        within = within && q.s(j) >= Model::joint_limits[j].lower && q.s(j) <= Model::joint_limits[j].upper;
+      return within;
+    };
+    auto cost = [&](const rbd::Configuration<Model>& q) {
+      rbd::forward_kinematics<Model>(q, ws);
+      double z_sole = 0.0, c = 0.0;
+      int n_feet = 0;
+      for (const auto& ct : S::contacts)
+        if (ct.agent == agent && ct.kind == control::ContactKind::foot) {
+          z_sole += rbd::frame_pose<Model>(ws, ct.frame).translation().z();
+          ++n_feet;
+        }
+      z_sole /= n_feet;
+      for (const auto& ct : S::contacts)
+        if (ct.agent == agent && ct.kind == control::ContactKind::grasp) {
+          const Eigen::Vector3d p = rbd::frame_pose<Model>(ws, ct.frame).translation();
+          c += std::pow(p.x() - ahead, 2) + std::pow(p.z() - z_sole - height, 2);
+        }
+      return c;
+    };
+    double best_a = 0.0, best_e = 0.0, best_cost = 1e9;
     for (double a = -2.0; a <= 2.0; a += 0.05)
       for (double e = -2.0; e <= 2.0; e += 0.1) {
-        rbd::Configuration<Model> q;
-        // Every joint at zero, or at the limit nearest to zero where zero is outside.
-        for (int j = 0; j < Model::n_joints; ++j)
-          q.s(j) = std::clamp(0.0, Model::joint_limits[j].lower, Model::joint_limits[j].upper);
-        for (int side = 0; side < 2; ++side) {
-          q.s(joint_index<Model>(arms.shoulder[side])) = a;
-          q.s(joint_index<Model>(arms.elbow[side])) = e;
-        }
-        bool within = true;
-        for (int j = 0; j < Model::n_joints; ++j)
-          within = within && q.s(j) >= Model::joint_limits[j].lower &&
-                   q.s(j) <= Model::joint_limits[j].upper;
-        if (!within) continue;
-        rbd::forward_kinematics<Model>(q, ws);
-        double z_sole = 0.0, cost = 0.0;
-        int n_feet = 0;
-        for (const auto& c : S::contacts)
-          if (c.agent == agent && c.kind == control::ContactKind::foot) {
-            z_sole += rbd::frame_pose<Model>(ws, c.frame).translation().z();
-            ++n_feet;
-          }
-        z_sole /= n_feet;
-        for (const auto& c : S::contacts)
-          if (c.agent == agent && c.kind == control::ContactKind::grasp) {
-            const Eigen::Vector3d p = rbd::frame_pose<Model>(ws, c.frame).translation();
-            cost += std::pow(p.x() - ahead, 2) + std::pow(p.z() - z_sole - height, 2);
-          }
-        if (cost < best_cost) {
-          best_cost = cost;
-          best = q;
+        const rbd::Configuration<Model> q = posture(a, e);
+        if (!admissible(q)) continue;
+        const double c = cost(q);
+        if (c < best_cost) {
+          best_cost = c;
+          best_a = a;
+          best_e = e;
         }
       }
-    return best;
+    // Then a pattern search below the grid's step, so that the hands reach the target as
+    // exactly as the arms allow (the grid alone left centimetres).
+    for (double step = 0.02; step > 1e-6; step *= 0.5) {
+      bool moved = true;
+      while (moved) {
+        moved = false;
+        for (const auto& d : {std::array<double, 2>{step, 0}, {-step, 0}, {0, step}, {0, -step}}) {
+          const rbd::Configuration<Model> q = posture(best_a + d[0], best_e + d[1]);
+          if (!admissible(q)) continue;
+          const double c = cost(q);
+          if (c < best_cost - 1e-14) {
+            best_cost = c;
+            best_a += d[0];
+            best_e += d[1];
+            moved = true;
+          }
+        }
+      }
+    }
+    return posture(best_a, best_e);
   }
 
   // The scene: robot on the −x side facing +x, the person on the +x side facing −x.
   static StandingScene make(const codegen::Scenario& scenario, const ArmJoints& robot_arms,
-                           const ArmJoints& human_arms, double box_height) {
+                           const ArmJoints& human_arms, double box_height,
+                           double robot_elbow_margin = 0.0) {
     StandingScene scene;
     auto& in = scene.inputs;
-    in.q_robot = reach<Robot>(robot_arms, control::Agent::robot, 0.25, box_height);
+    in.q_robot = reach<Robot>(robot_arms, control::Agent::robot, 0.25, box_height, robot_elbow_margin);
     in.q_human = reach<Human>(human_arms, control::Agent::human, 0.35, box_height);
     // The box sits at the robot's hands: its robot handles' midpoint there.
     in.q_robot = place<Robot>(in.q_robot, 0.0, control::Agent::robot, {-0.3, 0.0});
@@ -187,8 +226,10 @@ struct StandingScene {
     return scene;
   }
 
-  static StandingScene make(const codegen::Scenario& scenario, double box_height = 0.55) {
-    return make(scenario, find_arm_joints<Robot>(), find_arm_joints<Human>(), box_height);
+  static StandingScene make(const codegen::Scenario& scenario, double box_height = 0.55,
+                           double robot_elbow_margin = 0.0) {
+    return make(scenario, find_arm_joints<Robot>(), find_arm_joints<Human>(), box_height,
+                robot_elbow_margin);
   }
 
   // The person sways, the box moves with them a little and the robot's joints wobble: the
