@@ -1,15 +1,12 @@
 // The paper scenario in closed loop (ergolift sim). The paper's figures (Section IV): per-axis
 // box position error under 5 cm, grasp compression at least 20 N, no fall, while the person
-// lifts the 4 kg box and moves it up and down.
-//
-// What holds today is asserted below: the robot and the person hold the box at the low
-// posture (the first second of every built-in motion), directly and through the CAN stack.
-// The lift runs to its end but a robot foot leaves the ground for a tick at short events
-// and the torques exceed the drives' limits; the up-and-down motion falls at 6.96 s
-// (host/sim/loop/README.md). Their tests are kept, disabled, with the paper's thresholds so
-// that they can be enabled as they are met.
+// lifts the 4 kg box and moves it up and down; and the purpose: the robot follows the person
+// and takes load off them. Asserted for the hold, the lift and the up-and-down motion, and
+// for the hold and the lift through the robot computer's CAN stack.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -45,7 +42,16 @@ void expect_paper_figures(const SimReport& r) {
   EXPECT_GE(r.compression_min, 20.0);
   EXPECT_GE(r.planned_compression_min, 20.0 - 1e-6);
   EXPECT_FALSE(r.torque_limit_exceeded);
-  EXPECT_GT(r.cop_margin_min, 0.0);
+  EXPECT_GT(r.cop_margin_min, 0.0);  // no foot lost the ground at any tick
+  EXPECT_EQ(r.qp_failed_ticks, 0);
+  // Following: ψ runs through every reference posture, and the robot's reference hands rise
+  // with the person's, within a centimetre and a tenth of a second.
+  EXPECT_EQ(r.psi_min, 0.0);
+  EXPECT_GT(r.psi_max, 1.0);
+  EXPECT_LT(r.follow_error_max, 0.01);
+  EXPECT_LT(r.follow_lag_ms, 100.0);
+  // The purpose: the person's joint torques are lower than carrying the box alone.
+  EXPECT_LT(r.human_torque_rms, r.human_torque_rms_alone);
 }
 
 TEST(SimAcceptance, HoldsTheBoxAtTheLowPosture) {
@@ -65,10 +71,6 @@ TEST(SimAcceptance, HoldsTheBoxAtTheLowPosture) {
   EXPECT_LT(r.human_torque_rms, r.human_torque_rms_alone);
 }
 
-// Disabled until the closed loop meets them: the lift loses a foot's contact for a tick at
-// short events and exceeds the torque limits, the up-and-down motion falls
-// (host/sim/loop/README.md has the measured runs). These two tests are the
-// paper's acceptance figures; enable them with the fix.
 // The same hold with the robot's joints through the robot computer's CAN stack (DriveMaster,
 // packed CAN FD commands, simulated CiA 402 drives on the in-memory bus): one cycle of
 // feedback delay and the drives' quantisation change the measures only within tolerance.
@@ -141,9 +143,48 @@ TEST(SimPlots, TheHoldIsPlottedAndErrorsLeaveNoPlot) {
   fs::remove_all(dir);
 }
 
-TEST(SimAcceptance, DISABLED_LiftMeetsThePaperFigures) { expect_paper_figures(run("lift")); }
+TEST(SimAcceptance, LiftMeetsThePaperFigures) { expect_paper_figures(run("lift")); }
 
-TEST(SimAcceptance, DISABLED_UpAndDownMeetsThePaperFigures) { expect_paper_figures(run("updown")); }
+TEST(SimAcceptance, UpAndDownMeetsThePaperFigures) { expect_paper_figures(run("updown")); }
+
+// The whole lift through the CAN stack gives the direct connection's measures within
+// tolerance (the drives quantise the torques to a thousandth of their rating).
+TEST(SimAcceptance, TheLiftThroughTheCanStackMatchesTheDirectConnection) {
+  const SimReport direct = run("lift", -1.0, "none");
+  const SimReport can = run("lift", -1.0, "memory");
+  expect_paper_figures(can);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(can.position_error[a].max, direct.position_error[a].max, 1e-4) << "axis " << a;
+    EXPECT_NEAR(can.position_error[a].rms, direct.position_error[a].rms, 1e-4) << "axis " << a;
+  }
+  EXPECT_NEAR(can.orientation_error.max, direct.orientation_error.max, 1e-3);
+  EXPECT_NEAR(can.cop_margin_min, direct.cop_margin_min, 5e-3);
+  EXPECT_NEAR(can.compression_min, direct.compression_min, 1.0);
+  EXPECT_NEAR(can.torque_ratio_max, direct.torque_ratio_max, 0.05);
+  EXPECT_NEAR(can.human_torque_rms, direct.human_torque_rms, 0.05 * direct.human_torque_rms);
+  EXPECT_NEAR(can.follow_error_max, direct.follow_error_max, 1e-3);
+}
+
+// The following lag is the delay that aligns the robot's rise with the person's.
+TEST(SimReport, TheFollowingLagIsTheDelayOfTheRise) {
+  const double dt = 0.001;
+  std::vector<double> person, robot;
+  for (int k = 0; k < 6000; ++k) {
+    const double t = k * dt;
+    person.push_back(0.9 + 0.15 * ergolift::sim::minimum_jerk((t - 1.0) / 3.0));
+    robot.push_back(0.6 + 0.15 * ergolift::sim::minimum_jerk((t - 1.12) / 3.0));
+  }
+  SimReport r;
+  ergolift::sim::measure_following(robot, person, dt, r);
+  EXPECT_NEAR(r.follow_lag_ms, 120.0, 1.0);
+  double worst = 0.0;
+  for (int k = 0; k < 6000; ++k) worst = std::max(worst, std::abs((robot[k] - 0.6) - (person[k] - 0.9)));
+  EXPECT_DOUBLE_EQ(r.follow_error_max, worst);
+  // Hands that stay within a centimetre have no lag.
+  std::vector<double> still(6000, 0.9);
+  ergolift::sim::measure_following(still, still, dt, r);
+  EXPECT_TRUE(std::isnan(r.follow_lag_ms));
+}
 
 TEST(HumanMotion, MinimumJerkIsSmoothAndMonotone) {
   using ergolift::sim::minimum_jerk;

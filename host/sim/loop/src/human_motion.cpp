@@ -14,7 +14,6 @@ double minimum_jerk(double tau) {
   return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
 }
 
-namespace {
 HumanPose blend(const HumanPose& a, const HumanPose& b, double w) {
   HumanPose p;
   p.p_IB = (1.0 - w) * a.p_IB + w * b.p_IB;
@@ -22,7 +21,6 @@ HumanPose blend(const HumanPose& a, const HumanPose& b, double w) {
   p.s = (1.0 - w) * a.s + w * b.s;
   return p;
 }
-}  // namespace
 
 WaypointMotion::WaypointMotion(std::vector<Waypoint> waypoints) : waypoints_(std::move(waypoints)) {
   if (waypoints_.empty()) throw std::invalid_argument("motion: no waypoints");

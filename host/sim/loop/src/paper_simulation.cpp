@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #include "ergolift/platform/drives_config.hpp"
 #include "ergolift/sim/drive_link.hpp"
 #include "ergolift/sim/human_motion.hpp"
+#include "ergolift/sim/robot_references.hpp"
 #include "ergolift/sim/simulation.hpp"
 #include "ergolift/sim/world.hpp"
 
@@ -134,6 +136,37 @@ double percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
+void measure_following(const std::vector<double>& z_robot, const std::vector<double>& z_person, double dt,
+                     SimReport& rep) {
+  const std::size_t n = std::min(z_robot.size(), z_person.size());
+  rep.follow_lag_ms = std::numeric_limits<double>::quiet_NaN();
+  rep.follow_error_max = 0.0;
+  if (n == 0) return;
+  double person_range = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dr = z_robot[k] - z_robot[0], dh = z_person[k] - z_person[0];
+    person_range = std::max(person_range, std::abs(dh));
+    rep.follow_error_max = std::max(rep.follow_error_max, std::abs(dr - dh));
+  }
+  if (person_range < 0.01) return;
+  // The delay L (whole ticks, up to 1 s) that minimises the mean squared difference between
+  // the robot's rise at t and the person's at t − L.
+  const std::size_t max_lag = std::min<std::size_t>(n / 2, static_cast<std::size_t>(std::lround(1.0 / dt)));
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t lag = 0; lag <= max_lag; ++lag) {
+    double sum = 0.0;
+    for (std::size_t k = lag; k < n; ++k) {
+      const double d = (z_robot[k] - z_robot[0]) - (z_person[k - lag] - z_person[0]);
+      sum += d * d;
+    }
+    const double mse = sum / static_cast<double>(n - lag);
+    if (mse < best) {
+      best = mse;
+      rep.follow_lag_ms = 1e3 * dt * static_cast<double>(lag);
+    }
+  }
+}
+
 SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* log,
                                const std::function<void(double, double, const SimSample&)>& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -148,8 +181,8 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
   // The robot's reference postures and the person's low and high postures come from
   // standing scenes at the configured heights; the world starts from the robot's low scene.
   using Scene = config::StandingScene<S>;
-  const Scene low = Scene::make(scenario, opt.robot_heights[0]);
-  const Scene high = Scene::make(scenario, opt.robot_heights[1]);
+  const Scene low = Scene::make(scenario, opt.robot_heights[0], opt.robot_elbow_margin);
+  const Scene high = Scene::make(scenario, opt.robot_heights[1], opt.robot_elbow_margin);
   const Scene human_low = Scene::make(scenario, opt.human_heights[0]);
   const Scene human_high = Scene::make(scenario, opt.human_heights[1]);
   HumanPose pose_low, pose_high;
@@ -170,7 +203,16 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
   }
   const double duration = opt.duration > 0.0 ? opt.duration : motion->duration();
 
-  const std::vector<Eigen::VectorXd> postures{low.inputs.q_robot.s, high.inputs.q_robot.s};
+  // The robot's references: for the built-in motions on the box's path
+  // (robot_references.hpp), otherwise the two robot scenes.
+  const bool built_in = opt.motion == "lift" || opt.motion == "updown";
+  const std::vector<Eigen::VectorXd> postures =
+      opt.references_on_the_box_path && built_in
+          ? robot_references_along_the_box<S>(
+                low.inputs.q_robot,
+                [&](double w) { return to_configuration(blend(pose_low, pose_high, w)); },
+                RobotReferenceOptions{opt.reference_postures})
+          : std::vector<Eigen::VectorXd>{low.inputs.q_robot.s, high.inputs.q_robot.s};
   control::ControllerParameters<S> params = config::controller_parameters<S>(scenario, postures);
   if (opt.advancement_gain >= 0.0) params.advancement_gain = opt.advancement_gain;
   const double dt = params.period;
@@ -270,7 +312,9 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
       return z / n;
     };
     rep.robot_hand_height[0] = hands_z(low.inputs.q_robot, control::Agent::robot, Robot{});
-    rep.robot_hand_height[1] = hands_z(high.inputs.q_robot, control::Agent::robot, Robot{});
+    rbd::Configuration<Robot> q_top = low.inputs.q_robot;  // the last reference posture
+    q_top.s = postures.back();
+    rep.robot_hand_height[1] = hands_z(q_top, control::Agent::robot, Robot{});
     rep.human_hand_height[0] = hands_z(to_configuration(pose_low), control::Agent::human, Human{});
     rep.human_hand_height[1] = hands_z(to_configuration(pose_high), control::Agent::human, Human{});
   }
@@ -285,6 +329,18 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
   rep.psi_max = -rep.psi_min;
   int failed_run = 0;
   Eigen::VectorXd w_feet;
+  double sum_axis2[3]{};
+  // Following: reference hand heights of the robot at ψ, and the person's hand heights.
+  std::vector<double> z_reference, z_person;
+  z_reference.reserve(n_ticks);
+  z_person.reserve(n_ticks);
+  rbd::Workspace<Robot> ws_reference;
+  rbd::Configuration<Robot> q_reference = low.inputs.q_robot;
+  auto mean_height = [](const auto& positions) {
+    double z = 0.0;
+    for (const auto& p : positions) z += p.z();
+    return z / static_cast<double>(positions.size());
+  };
   for (int k = 0; k < n_ticks; ++k) {
     const double t = k * dt;
     // The person at t, and what the box did to their hands in the last step.
@@ -377,6 +433,23 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
     smp.orientation_error = std::asin(std::min(1.0, out->object_orientation_error.norm()));
     rep.orientation_error.max = std::max(rep.orientation_error.max, smp.orientation_error);
     sum_o2 += smp.orientation_error * smp.orientation_error;
+    for (int a = 0; a < 3; ++a) {
+      const double e = out->object_orientation_error(a);
+      rep.orientation_axis[a].max = std::max(rep.orientation_axis[a].max, std::abs(e));
+      sum_axis2[a] += e * e;
+    }
+    {
+      q_reference.s = out->s_des;
+      rbd::forward_kinematics<Robot>(q_reference, ws_reference);
+      std::vector<Eigen::Vector3d> p_hands;
+      for (const auto& c : S::contacts)
+        if (c.agent == control::Agent::robot && c.kind == control::ContactKind::grasp)
+          p_hands.push_back(rbd::frame_position<Robot>(ws_reference, c.frame));
+      z_reference.push_back(mean_height(p_hands));
+      std::vector<Eigen::Vector3d> p_person;
+      for (const auto& X : X_hands) p_person.push_back(X.translation());
+      z_person.push_back(mean_height(p_person));
+    }
     smp.psi = out->psi;
     rep.psi_min = std::min(rep.psi_min, smp.psi);
     rep.psi_max = std::max(rep.psi_max, smp.psi);
@@ -447,6 +520,8 @@ SimReport run_paper_simulation(const SimOptions& opt, std::vector<SimSample>* lo
   const double n = std::max(1, rep.ticks);
   for (int a = 0; a < 3; ++a) rep.position_error[a].rms = std::sqrt(sum_e2[a] / n);
   rep.orientation_error.rms = std::sqrt(sum_o2 / n);
+  for (int a = 0; a < 3; ++a) rep.orientation_axis[a].rms = std::sqrt(sum_axis2[a] / n);
+  measure_following(z_reference, z_person, dt, rep);
   rep.human_torque_rms = std::sqrt(sum_tau2 / n);
   rep.human_torque_rms_alone = std::sqrt(sum_tau2_alone / n);
   rep.human_torque_reduction =

@@ -23,6 +23,10 @@ std::string num(double x) {
 std::string quoted(const std::string& s) {
   std::string o = "\"";
   for (char c : s) {
+    if (c == '\n') {
+      o += "\\n";
+      continue;
+    }
     if (c == '"' || c == '\\') o += '\\';
     o += c;
   }
@@ -33,8 +37,9 @@ constexpr const char* kUsage =
     "usage: ergolift-sim [--scenario FILE] [--motion lift|updown|FILE] [--out DIR] [--json]\n"
     "                    [--duration S] [--shoe-noise N,NM] [--seed K]\n"
     "                    [--robot-heights LOW,HIGH] [--human-heights LOW,HIGH]\n"
+    "                    [--robot-elbow-margin RAD] [--reference-postures N]\n"
     "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
-    "                    [--drives none|memory] [--no-plots]\n"
+    "                    [--drives none|memory] [--log-every N] [--no-plots]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
     "  kinematically driven person; writes DIR/log.csv, DIR/log.mcap (ROS 2 messages),\n"
     "  DIR/report.json and PNG plots drawn by gnuplot (default DIR: sim_out). --json prints\n"
@@ -66,8 +71,13 @@ std::string report_json(const SimReport& r) {
   for (int a = 0; a < 3; ++a)
     o << (a ? ", " : "") << "\"" << axes[a] << "\": {\"max\": " << num(r.position_error[a].max)
       << ", \"rms\": " << num(r.position_error[a].rms) << "}";
+  const char* rpy[] = {"roll", "pitch", "yaw"};
   o << "},\n  \"box_orientation_error\": {\"max\": " << num(r.orientation_error.max)
-    << ", \"rms\": " << num(r.orientation_error.rms) << "},\n"
+    << ", \"rms\": " << num(r.orientation_error.rms);
+  for (int a = 0; a < 3; ++a)
+    o << ", \"" << rpy[a] << "\": {\"max\": " << num(r.orientation_axis[a].max)
+      << ", \"rms\": " << num(r.orientation_axis[a].rms) << "}";
+  o << "},\n"
     << "  \"grasp_compression_min\": " << num(r.compression_min) << ",\n"
     << "  \"robot_grasp_compression_min\": " << num(r.compression_min_robot) << ",\n"
     << "  \"planned_grasp_compression_min\": " << num(r.planned_compression_min) << ",\n"
@@ -75,6 +85,8 @@ std::string report_json(const SimReport& r) {
     << "  \"robot_torque_ratio_max\": " << num(r.torque_ratio_max) << ",\n"
     << "  \"torque_limit_exceeded\": " << (r.torque_limit_exceeded ? "true" : "false") << ",\n"
     << "  \"psi\": {\"min\": " << num(r.psi_min) << ", \"max\": " << num(r.psi_max) << "},\n"
+    << "  \"following\": {\"lag_ms\": " << num(r.follow_lag_ms)
+    << ", \"hand_height_error_max\": " << num(r.follow_error_max) << "},\n"
     << "  \"human_torque_rms\": {\"with_robot\": " << num(r.human_torque_rms)
     << ", \"carrying_alone\": " << num(r.human_torque_rms_alone)
     << ", \"reduction_percent\": " << num(r.human_torque_reduction) << "},\n"
@@ -85,8 +97,44 @@ std::string report_json(const SimReport& r) {
     << num(r.robot_hand_height[1]) << "], \"human_hand_height\": [" << num(r.human_hand_height[0])
     << ", " << num(r.human_hand_height[1]) << "]},\n"
     << "  \"advancement_gain\": " << num(r.advancement_gain) << ",\n"
-    << "  \"wall_time\": " << num(r.wall_time) << "\n}\n";
+    << "  \"wall_time\": " << num(r.wall_time) << ",\n"
+    << "  \"summary\": " << quoted(report_summary(r)) << "\n}\n";
   return o.str();
+}
+
+std::string report_summary(const SimReport& r) {
+  char line[256];
+  std::string t;
+  auto add = [&](const char* fmt, auto... v) {
+    std::snprintf(line, sizeof line, fmt, v...);
+    t += line;
+  };
+  const std::string result = r.failed ? "FAILED, " + r.failure : "completed";
+  add("%s: %.2f s simulated (drives: %s) in %.1f s: %s\n", r.motion.c_str(), r.duration,
+      r.drives.c_str(), r.wall_time, result.c_str());
+  add("  box position error max x %.1f  y %.1f  z %.1f mm (paper: under 50 mm)\n",
+      1e3 * r.position_error[0].max, 1e3 * r.position_error[1].max, 1e3 * r.position_error[2].max);
+  add("  box orientation error max roll %.2g  pitch %.2g  yaw %.2g rad\n", r.orientation_axis[0].max,
+      r.orientation_axis[1].max, r.orientation_axis[2].max);
+  add("  robot grasp compression min %.1f N in simulation, %.1f N planned (paper: at least 20 N)\n",
+      r.compression_min, r.planned_compression_min);
+  if (std::isfinite(r.cop_margin_min))
+    add("  robot centre of pressure at least %.1f mm inside the feet\n", 1e3 * r.cop_margin_min);
+  else
+    add("  robot centre of pressure: a foot lost the ground\n");
+  add("  robot torques up to %.2f of the drives' limits%s\n", r.torque_ratio_max,
+      r.torque_limit_exceeded ? " (EXCEEDED)" : "");
+  if (std::isfinite(r.follow_lag_ms))
+    add("  following: psi %.2f to %.2f, the robot's reference hands %.0f ms behind the person's, "
+        "%.1f mm apart at most\n", r.psi_min, r.psi_max, r.follow_lag_ms, 1e3 * r.follow_error_max);
+  else
+    add("  following: psi %.2f to %.2f (the person's hands stay within 1 cm)\n", r.psi_min, r.psi_max);
+  add("  person's joint torque RMS %.1f N m with the robot, %.1f N m alone: %.1f %% %s\n",
+      r.human_torque_rms, r.human_torque_rms_alone, std::abs(r.human_torque_reduction),
+      r.human_torque_reduction >= 0.0 ? "less" : "MORE");
+  add("  controller compute per tick p50 %.3f ms, p99 %.3f ms; %d failed QP ticks\n", r.tick_ms_p50,
+      r.tick_ms_p99, r.qp_failed_ticks);
+  return t;
 }
 
 std::string log_csv(const SimReport& r, const std::vector<SimSample>& log) {
@@ -175,6 +223,18 @@ int run_sim(int argc, char** argv) {
         opt.drives = value();
         if (opt.drives != "none" && opt.drives != "memory")
           throw codegen::InputError("--drives: '" + opt.drives + "' is neither none nor memory");
+      } else if (a == "--robot-elbow-margin") {
+        opt.robot_elbow_margin = number(value());
+        if (opt.robot_elbow_margin < 0) throw codegen::InputError("--robot-elbow-margin: must not be negative");
+      } else if (a == "--reference-postures") {
+        const double n = number(value());
+        if (!(n >= 2 && n <= 32 && n == std::floor(n)))
+          throw codegen::InputError("--reference-postures: must be a whole number from 2 to 32");
+        opt.reference_postures = static_cast<int>(n);
+      } else if (a == "--log-every") {
+        const double n = number(value());
+        if (!(n >= 1 && n == std::floor(n))) throw codegen::InputError("--log-every: must be a whole number of ticks, at least 1");
+        opt.log_every = static_cast<int>(n);
       } else if (a == "--no-plots") {
         plots = false;
       } else if (a == "--rotating-grips") {
@@ -210,7 +270,10 @@ int run_sim(int argc, char** argv) {
     const std::string report = report_json(r);
     write_file(std::filesystem::path(out_dir) / "report.json", report);
     if (plots) write_plots(out_dir, r);
-    if (json) std::cout << report;
+    if (json)
+      std::cout << report;
+    else
+      std::cout << report_summary(r);
     if (r.failed) {
       std::fprintf(stderr, "ergolift-sim: the lift failed: %s\n", r.failure.c_str());
       return 1;

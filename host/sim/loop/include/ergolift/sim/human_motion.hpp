@@ -69,5 +69,8 @@ class RecordedMotion final : public HumanMotion {
 };
 
 double minimum_jerk(double tau);  // 0 at τ ≤ 0, 1 at τ ≥ 1
+// The pose a fraction w of the way from a to b (positions and joints linearly, the base's
+// orientation by slerp): the waypoint motions' path.
+HumanPose blend(const HumanPose& a, const HumanPose& b, double w);
 
 }  // namespace ergolift::sim

@@ -38,6 +38,15 @@ struct SimOptions {
   // should be equal for trajectory advancement to follow the person consistently.
   double robot_heights[2] = {0.60, 0.75};
   double human_heights[2] = {0.95, 1.10};
+  // The robot scenes keep the elbows this far (rad) inside their limits. A straight arm is a
+  // singularity of the hand's position: near it the swivel of an arm held at a point has
+  // almost no inertia and no stiffness, and the up-and-down motion tipped the robot with
+  // 0.3 and 0.5 rad (lift and up-and-down both within every measure with 0.6 and 0.7).
+  double robot_elbow_margin = 0.6;
+  // The robot's reference postures: `reference_postures` of them on the box's path along the
+  // person's motion (robot_references.hpp), or the low and high robot scenes.
+  bool references_on_the_box_path = true;
+  int reference_postures = 5;
   // Overrides of the scenario's controller parameters (< 0: the scenario's value).
   double advancement_gain = -1.0;
   // World (world.hpp): time constant of the person's grasp welds.
@@ -86,7 +95,8 @@ struct SimReport {
   bool failed = false;
   std::string failure;              // why, when failed
   AxisStats position_error[3];      // m, x y z
-  AxisStats orientation_error;      // rad
+  AxisStats orientation_error;      // rad, the angle between the box and its desired orientation
+  AxisStats orientation_axis[3];    // rad, its roll, pitch, yaw parts (sk(R R_desᵀ)ᵛ, world axes)
   double compression_min = 0.0;     // N, simulated robot grasp welds (the person's welds are
   double compression_min_robot = 0.0;  // kinematic and do not squeeze: README.md)
   double planned_compression_min = 0.0;  // N, the QP's f* grasp normal forces
@@ -94,6 +104,12 @@ struct SimReport {
   double torque_ratio_max = 0.0;    // max |τ_j| / effort_j of the commanded torques
   bool torque_limit_exceeded = false;
   double psi_min = 0.0, psi_max = 0.0;
+  // Following: the height of the robot's reference hands at ψ (the posture s_des(ψ) on the
+  // robot's standing feet) against the person's hands, both from where they started. The lag
+  // is the delay of the person's rise that best matches the robot's (NaN when the person's
+  // hands move less than 1 cm); the error is the largest difference without delay.
+  double follow_lag_ms = 0.0;
+  double follow_error_max = 0.0;    // m
   double human_torque_rms = 0.0;        // N m, with the robot
   double human_torque_rms_alone = 0.0;  // N m, carrying the whole box
   double human_torque_reduction = 0.0;  // %
@@ -112,7 +128,14 @@ struct SimReport {
 SimReport run_paper_simulation(const SimOptions& options, std::vector<SimSample>* log = nullptr,
                                const std::function<void(double, double, const SimSample&)>& progress = {});
 
+// Writes rep.follow_lag_ms and rep.follow_error_max from the robot's reference hand height
+// and the person's hand height at every tick (period dt).
+void measure_following(const std::vector<double>& z_robot, const std::vector<double>& z_person, double dt,
+                       SimReport& rep);
+
 std::string report_json(const SimReport& r);
+// The measures in a few lines of text (printed by ergolift-sim, and in report.json).
+std::string report_summary(const SimReport& r);
 std::string log_csv(const SimReport& r, const std::vector<SimSample>& log);
 
 // The same log as MCAP bytes (mcap_log.cpp), ROS 2 profile, CDR messages: PointStamped for
