@@ -52,7 +52,11 @@ void insert_in_body(std::string& xml, const std::string& name, const std::string
 }  // namespace
 
 World::World(const codegen::Scenario& scenario, const std::vector<codegen::ModelIR>& irs,
-             const WorldInitialState& init, const WorldOptions& opt) {
+             const WorldInitialState& initial, const WorldOptions& opt) {
+  // The robot starts pressed a hair into the ground: a sole resting exactly on it can be
+  // 1e-16 m above it in floating point, and then MuJoCo finds no contact in the first step.
+  WorldInitialState init = initial;
+  init.p_robot.z() -= opt.initial_penetration;
   const codegen::ModelIR& robot = find_ir(irs, "robot");
   const codegen::ModelIR& object = find_ir(irs, "object");
   if (init.s_robot.size() != robot.n_joints())

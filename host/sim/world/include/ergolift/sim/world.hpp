@@ -58,6 +58,7 @@ struct WorldOptions {
                                                       // is a softer grip)
   std::array<double, 5> weld_solimp{0.9, 0.95, 0.001, 0.5, 2.0};
   double point_hold_torquescale = 0.0;  // rotational weight of a point hold's weld
+  double initial_penetration = 1e-6;    // m, the robot's soles below the ground at the start
 };
 
 // The state the world starts from (the robot at rest, the box, the person's hand poses).
