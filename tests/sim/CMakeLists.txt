@@ -14,3 +14,12 @@ add_test(NAME sim_mcap.read_back_by_mcap_core
                  ${CMAKE_CURRENT_SOURCE_DIR}/mcap/read_log.js)
 set_tests_properties(sim_mcap.read_back_by_mcap_core PROPERTIES
                      ENVIRONMENT NODE_PATH=${ERGOLIFT_NODE_MODULES} TIMEOUT 120)
+
+# The same closed loop on the reference models of ../shared/reference (iCub 3, the 48-DoF
+# human, the authors' box): the controller test's scenario and its compiled controller.
+add_executable(sim_reference_test sim_reference_test.cpp)
+target_link_libraries(sim_reference_test PRIVATE ergolift_sim_loop ergolift_controller_control_reference
+                      GTest::gtest_main)
+target_compile_definitions(sim_reference_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
+  ERGOLIFT_CONTROL_REFERENCE_SCENARIO="${CMAKE_BINARY_DIR}/tests/unit/control/control_reference.yaml")
+gtest_discover_tests(sim_reference_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -37,6 +37,10 @@ int frame_index(std::string_view name) {
 struct ArmJoints {
   std::array<std::string_view, 2> shoulder;
   std::array<std::string_view, 2> elbow;
+  // Optional: a joint per side set to `forward_angle` before the search, for a model whose
+  // zero posture holds the arms out sideways (the shoulder's vertical axis turns them ahead).
+  std::array<std::string_view, 2> forward{};
+  std::array<double, 2> forward_angle{};
 };
 
 // Finds them by name: the left and right joints whose names hold "shoulder" and "pitch"
@@ -109,6 +113,8 @@ struct StandingScene {
     // Every joint at zero, or at the limit nearest to zero where zero is outside.
     for (int j = 0; j < Model::n_joints; ++j)
       q0.s(j) = std::clamp(0.0, Model::joint_limits[j].lower, Model::joint_limits[j].upper);
+    for (int side = 0; side < 2; ++side)
+      if (!arms.forward[side].empty()) q0.s(joint_index<Model>(arms.forward[side])) = arms.forward_angle[side];
     auto posture = [&](double a, double e) {
       rbd::Configuration<Model> q = q0;
       for (int side = 0; side < 2; ++side) {

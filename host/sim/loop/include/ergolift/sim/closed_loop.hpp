@@ -97,8 +97,11 @@ struct HumanDynamics {
   }
 };
 
+// robot_arms, human_arms: the arm joints the standing scenes move (config::StandingScene).
 static SimReport run(const SimOptions& opt, std::vector<SimSample>* log,
-                       const std::function<void(double, double, const SimSample&)>& progress) {
+                     const std::function<void(double, double, const SimSample&)>& progress,
+                     const config::ArmJoints& robot_arms = config::find_arm_joints<Robot>(),
+                     const config::ArmJoints& human_arms = config::find_arm_joints<Human>()) {
   const auto wall0 = std::chrono::steady_clock::now();
   const codegen::Scenario scenario = codegen::load_scenario(opt.scenario);
   const std::vector<codegen::ModelIR> irs = codegen::build_scenario_ir(scenario);
@@ -111,10 +114,10 @@ static SimReport run(const SimOptions& opt, std::vector<SimSample>* log,
   // The robot's reference postures and the person's low and high postures come from
   // standing scenes at the configured heights; the world starts from the robot's low scene.
   using Scene = config::StandingScene<S>;
-  const Scene low = Scene::make(scenario, opt.robot_heights[0], opt.robot_elbow_margin);
-  const Scene high = Scene::make(scenario, opt.robot_heights[1], opt.robot_elbow_margin);
-  const Scene human_low = Scene::make(scenario, opt.human_heights[0]);
-  const Scene human_high = Scene::make(scenario, opt.human_heights[1]);
+  const Scene low = Scene::make(scenario, robot_arms, human_arms, opt.robot_heights[0], opt.robot_elbow_margin);
+  const Scene high = Scene::make(scenario, robot_arms, human_arms, opt.robot_heights[1], opt.robot_elbow_margin);
+  const Scene human_low = Scene::make(scenario, robot_arms, human_arms, opt.human_heights[0]);
+  const Scene human_high = Scene::make(scenario, robot_arms, human_arms, opt.human_heights[1]);
   HumanPose pose_low, pose_high;
   pose_low.p_IB = human_low.inputs.q_human.p_IB;
   pose_low.R_IB = human_low.inputs.q_human.R_IB;
@@ -394,7 +397,9 @@ static SimReport run(const SimOptions& opt, std::vector<SimSample>* log,
       const double planned = -out->wrenches.template segment<3>(6 * gw.contact_index).dot(n_I);
       rep.planned_compression_min = std::min(rep.planned_compression_min, planned);
     }
-    rep.compression_min = std::min(rep.compression_min, smp.compression_min);
+    // The simulated forces count once the welds have settled (SimOptions::force_settle_time).
+    const bool settled = t >= opt.force_settle_time;
+    if (settled) rep.compression_min = std::min(rep.compression_min, smp.compression_min);
     rep.compression_min_robot = rep.compression_min;
     const Eigen::Vector3d com = world.robot_com();
     for (int a = 0; a < 3; ++a) {
@@ -421,7 +426,7 @@ static SimReport run(const SimOptions& opt, std::vector<SimSample>* log,
       }
       smp.cop_margin = n_total > 0.0 ? measures::hull_margin(corners, cop / n_total)
                                      : -std::numeric_limits<double>::infinity();
-      rep.cop_margin_min = std::min(rep.cop_margin_min, smp.cop_margin);
+      if (settled) rep.cop_margin_min = std::min(rep.cop_margin_min, smp.cop_margin);
     }
     smp.tick_status = static_cast<int>(status);
     smp.tick_ms = tick_ms.back();

@@ -59,6 +59,10 @@ struct SimOptions {
   // (the scenario's drives section; one cycle of feedback delay and the drives' quantisation).
   std::string drives = "none";
   int log_every = 10;               // ticks between log rows
+  // The simulated grasp compression and CoP margin count from this time on: MuJoCo's soft
+  // welds start with no residual and no force and build it within about two of their time
+  // constants (on the reference models the first step gave 17.3 N of the planned 20 N).
+  double force_settle_time = 0.02;  // s
   // Failure thresholds.
   double fall_height_ratio = 0.8;   // fall: root height below this fraction of its start
   double box_drop = 0.15;           // m, box below its desired height by more than this
