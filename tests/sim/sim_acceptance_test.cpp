@@ -19,11 +19,13 @@
 #include "ergolift/codegen/scenario.hpp"
 #include "ergolift/sim/human_motion.hpp"
 #include "ergolift/sim/simulation.hpp"
+#include "paper_figures.hpp"
 
 namespace {
 
 using ergolift::sim::SimOptions;
 using ergolift::sim::SimReport;
+using ergolift::test::expect_paper_figures;
 
 SimReport run(const std::string& motion, double duration = -1.0, const std::string& drives = "none") {
   SimOptions opt;
@@ -36,22 +38,19 @@ SimReport run(const std::string& motion, double duration = -1.0, const std::stri
   return r;
 }
 
-void expect_paper_figures(const SimReport& r) {
-  ASSERT_FALSE(r.failed) << r.failure;
-  for (int a = 0; a < 3; ++a) EXPECT_LT(r.position_error[a].max, 0.05) << "axis " << a;
-  EXPECT_GE(r.compression_min, 20.0);
-  EXPECT_GE(r.planned_compression_min, 20.0 - 1e-6);
-  EXPECT_FALSE(r.torque_limit_exceeded);
-  EXPECT_GT(r.cop_margin_min, 0.0);  // no foot lost the ground at any tick
-  EXPECT_EQ(r.qp_failed_ticks, 0);
-  // Following: ψ runs through every reference posture, and the robot's reference hands rise
-  // with the person's, within a centimetre and a tenth of a second.
-  EXPECT_EQ(r.psi_min, 0.0);
-  EXPECT_GT(r.psi_max, 1.0);
-  EXPECT_LT(r.follow_error_max, 0.01);
-  EXPECT_LT(r.follow_lag_ms, 100.0);
-  // The purpose: the person's joint torques are lower than carrying the box alone.
-  EXPECT_LT(r.human_torque_rms, r.human_torque_rms_alone);
+
+// The measures of a run through the CAN stack against the direct connection's: the CoP
+// margin within cop_tol (m) and the person's torque RMS within rms_rel of each other.
+void expect_same_measures(const SimReport& can, const SimReport& direct, double cop_tol, double rms_rel) {
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(can.position_error[a].max, direct.position_error[a].max, 1e-4) << "axis " << a;
+    EXPECT_NEAR(can.position_error[a].rms, direct.position_error[a].rms, 1e-4) << "axis " << a;
+  }
+  EXPECT_NEAR(can.orientation_error.max, direct.orientation_error.max, 1e-3);
+  EXPECT_NEAR(can.cop_margin_min, direct.cop_margin_min, cop_tol);
+  EXPECT_NEAR(can.compression_min, direct.compression_min, 1.0);
+  EXPECT_NEAR(can.torque_ratio_max, direct.torque_ratio_max, 0.05);
+  EXPECT_NEAR(can.human_torque_rms, direct.human_torque_rms, rms_rel * direct.human_torque_rms);
 }
 
 TEST(SimAcceptance, HoldsTheBoxAtTheLowPosture) {
@@ -60,8 +59,7 @@ TEST(SimAcceptance, HoldsTheBoxAtTheLowPosture) {
   EXPECT_EQ(r.ticks, 1000);
   for (int a = 0; a < 3; ++a) EXPECT_LT(r.position_error[a].max, 0.005) << "axis " << a;
   EXPECT_LT(r.orientation_error.max, 0.01);
-  // The QP plans the paper's 20 N; the simulated welds see less (about 16 N here): the
-  // squeeze is shared with the person's kinematic welds.
+  // The QP plans at least the paper's 20 N, and the simulated robot welds give it.
   EXPECT_GE(r.planned_compression_min, 20.0 - 1e-6);
   EXPECT_GE(r.compression_min, 20.0);  // the paper's grasp compression, in simulation too
   EXPECT_FALSE(r.torque_limit_exceeded);
@@ -80,15 +78,7 @@ TEST(SimAcceptance, TheHoldThroughTheCanStackMatchesTheDirectConnection) {
   ASSERT_FALSE(direct.failed) << direct.failure;
   ASSERT_FALSE(can.failed) << can.failure;
   EXPECT_EQ(can.drives, "memory");
-  for (int a = 0; a < 3; ++a) {
-    EXPECT_NEAR(can.position_error[a].max, direct.position_error[a].max, 1e-4) << "axis " << a;
-    EXPECT_NEAR(can.position_error[a].rms, direct.position_error[a].rms, 1e-4) << "axis " << a;
-  }
-  EXPECT_NEAR(can.orientation_error.max, direct.orientation_error.max, 1e-3);
-  EXPECT_NEAR(can.cop_margin_min, direct.cop_margin_min, 2e-3);
-  EXPECT_NEAR(can.compression_min, direct.compression_min, 1.0);
-  EXPECT_NEAR(can.torque_ratio_max, direct.torque_ratio_max, 0.05);
-  EXPECT_NEAR(can.human_torque_rms, direct.human_torque_rms, 0.02 * direct.human_torque_rms);
+  expect_same_measures(can, direct, 2e-3, 0.02);
   EXPECT_EQ(can.qp_failed_ticks, 0);
 }
 
@@ -153,15 +143,7 @@ TEST(SimAcceptance, TheLiftThroughTheCanStackMatchesTheDirectConnection) {
   const SimReport direct = run("lift", -1.0, "none");
   const SimReport can = run("lift", -1.0, "memory");
   expect_paper_figures(can);
-  for (int a = 0; a < 3; ++a) {
-    EXPECT_NEAR(can.position_error[a].max, direct.position_error[a].max, 1e-4) << "axis " << a;
-    EXPECT_NEAR(can.position_error[a].rms, direct.position_error[a].rms, 1e-4) << "axis " << a;
-  }
-  EXPECT_NEAR(can.orientation_error.max, direct.orientation_error.max, 1e-3);
-  EXPECT_NEAR(can.cop_margin_min, direct.cop_margin_min, 5e-3);
-  EXPECT_NEAR(can.compression_min, direct.compression_min, 1.0);
-  EXPECT_NEAR(can.torque_ratio_max, direct.torque_ratio_max, 0.05);
-  EXPECT_NEAR(can.human_torque_rms, direct.human_torque_rms, 0.05 * direct.human_torque_rms);
+  expect_same_measures(can, direct, 5e-3, 0.05);
   EXPECT_NEAR(can.follow_error_max, direct.follow_error_max, 1e-3);
 }
 

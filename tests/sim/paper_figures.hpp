@@ -1,0 +1,30 @@
+#pragma once
+// The paper's figures (Section IV) and the lift's purpose, asserted on a closed-loop run.
+#include <gtest/gtest.h>
+
+#include "ergolift/sim/simulation.hpp"
+
+namespace ergolift::test {
+
+// compression_tolerance: how far below 20 N the simulated grasps may be, for models on
+// which the QP plans them at exactly the bound (the soft welds give it within their
+// compliance).
+inline void expect_paper_figures(const sim::SimReport& r, double compression_tolerance = 0.0) {
+  ASSERT_FALSE(r.failed) << r.failure;
+  for (int a = 0; a < 3; ++a) EXPECT_LT(r.position_error[a].max, 0.05) << "axis " << a;
+  EXPECT_GE(r.compression_min, 20.0 - compression_tolerance);
+  EXPECT_GE(r.planned_compression_min, 20.0 - 1e-6);
+  EXPECT_FALSE(r.torque_limit_exceeded);
+  EXPECT_GT(r.cop_margin_min, 0.0);  // no foot lost the ground at any tick
+  EXPECT_EQ(r.qp_failed_ticks, 0);
+  // Following: ψ runs through every reference posture, and the robot's reference hands rise
+  // with the person's, within a centimetre and a tenth of a second.
+  EXPECT_EQ(r.psi_min, 0.0);
+  EXPECT_GT(r.psi_max, 1.0);
+  EXPECT_LT(r.follow_error_max, 0.01);
+  EXPECT_LT(r.follow_lag_ms, 100.0);
+  // The purpose: the person's joint torques are lower than carrying the box alone.
+  EXPECT_LT(r.human_torque_rms, r.human_torque_rms_alone);
+}
+
+}  // namespace ergolift::test
