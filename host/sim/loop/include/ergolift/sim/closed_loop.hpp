@@ -33,442 +33,444 @@ struct ClosedLoop {
   using Sizes = control::CoupledSizes<S>;
   using Vector6d = Eigen::Matrix<double, 6, 1>;
 
-struct HumanState {
-  rbd::Configuration<Human> q;
-  rbd::Velocity<Human> nu = rbd::Velocity<Human>::Zero();
-};
-
-static rbd::Configuration<Human> to_configuration(const HumanPose& p) {
-  rbd::Configuration<Human> q;
-  q.p_IB = p.p_IB;
-  q.R_IB = p.R_IB;
-  q.s = p.s;
-  return q;
-}
-
-// q(t) and ν(t) by central differences of the motion (step h).
-static HumanState human_state(const HumanMotion& motion, double t, double h) {
-  const HumanPose a = motion.at(t - h), b = motion.at(t + h);
-  HumanState st;
-  st.q = to_configuration(motion.at(t));
-  st.nu.template head<3>() = (b.p_IB - a.p_IB) / (2 * h);
-  st.nu.template segment<3>(3) = measures::log_so3(b.R_IB * a.R_IB.transpose()) / (2 * h);
-  st.nu.template tail<Human::n_joints>() = (b.s - a.s) / (2 * h);
-  return st;
-}
-
-// Inverse dynamics of the person: from the hand wrenches (what the box applies to each hand,
-// at the hand frames), the feet wrenches (base rows, minimum norm) and the joint torques.
-struct HumanDynamics {
-  rbd::Workspace<Human> ws;
-  rbd::MassMatrix<Human> M;
-  rbd::Velocity<Human> h;
-  std::array<rbd::FrameJacobian<Human>, Sizes::n_contacts> J;
-  std::vector<int> hands, feet;  // contact indices in S::contacts
-
-  HumanDynamics() {
-    for (int i = 0; i < Sizes::n_contacts; ++i) {
-      if (S::contacts[i].agent != control::Agent::human) continue;
-      (S::contacts[i].kind == control::ContactKind::foot ? feet : hands).push_back(i);
-    }
-  }
-
-  void update(const HumanState& st) {
-    rbd::forward_kinematics<Human>(st.q, ws);
-    rbd::mass_matrix<Human>(ws, M);
-    rbd::bias_forces<Human>(ws, st.nu, h);
-    for (int i : hands) rbd::frame_jacobian<Human>(ws, S::contacts[i].frame, J[i]);
-    for (int i : feet) rbd::frame_jacobian<Human>(ws, S::contacts[i].frame, J[i]);
-  }
-
-  // Returns the joint torques; writes the feet wrenches (6 per foot contact, in order).
-  Eigen::Matrix<double, Human::n_joints, 1> solve(const rbd::Velocity<Human>& nu_dot,
-                                                  const std::vector<Vector6d>& w_hands,
-                                                  Eigen::VectorXd& w_feet) const {
-    rbd::Velocity<Human> r = M * nu_dot + h;
-    for (std::size_t k = 0; k < hands.size(); ++k) r -= J[hands[k]].transpose() * w_hands[k];
-    Eigen::MatrixXd A(6, 6 * feet.size());
-    for (std::size_t k = 0; k < feet.size(); ++k)
-      A.middleCols(6 * k, 6) = J[feet[k]].template leftCols<6>().transpose();
-    w_feet = A.transpose() * (A * A.transpose()).ldlt().solve(r.template head<6>());
-    for (std::size_t k = 0; k < feet.size(); ++k)
-      r -= J[feet[k]].transpose() * w_feet.segment<6>(6 * k);
-    return r.template tail<Human::n_joints>();
-  }
-};
-
-// robot_arms, human_arms: the arm joints the standing scenes move (config::StandingScene).
-static SimReport run(const SimOptions& opt, std::vector<SimSample>* log,
-                     const std::function<void(double, double, const SimSample&)>& progress,
-                     const config::ArmJoints& robot_arms = config::find_arm_joints<Robot>(),
-                     const config::ArmJoints& human_arms = config::find_arm_joints<Human>()) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  const codegen::Scenario scenario = codegen::load_scenario(opt.scenario);
-  const std::vector<codegen::ModelIR> irs = codegen::build_scenario_ir(scenario);
-  for (const auto& ir : irs)
-    if ((ir.name == "robot" && ir.n_joints() != Robot::n_joints) ||
-        (ir.name == "human" && ir.n_joints() != Human::n_joints))
-      throw codegen::InputError(opt.scenario + ": agents." + ir.name + ": " +
-                                std::to_string(ir.n_joints()) +
-                                " joints, the kernels were generated for another count");
-  // The robot's reference postures and the person's low and high postures come from
-  // standing scenes at the configured heights; the world starts from the robot's low scene.
-  using Scene = config::StandingScene<S>;
-  const Scene low = Scene::make(scenario, robot_arms, human_arms, opt.robot_heights[0], opt.robot_elbow_margin);
-  const Scene high = Scene::make(scenario, robot_arms, human_arms, opt.robot_heights[1], opt.robot_elbow_margin);
-  const Scene human_low = Scene::make(scenario, robot_arms, human_arms, opt.human_heights[0]);
-  const Scene human_high = Scene::make(scenario, robot_arms, human_arms, opt.human_heights[1]);
-  HumanPose pose_low, pose_high;
-  pose_low.p_IB = human_low.inputs.q_human.p_IB;
-  pose_low.R_IB = human_low.inputs.q_human.R_IB;
-  pose_low.s = human_low.inputs.q_human.s;
-  pose_high = pose_low;
-  pose_high.p_IB.z() = human_high.inputs.q_human.p_IB.z();  // feet stay where they are
-  pose_high.s = human_high.inputs.q_human.s;
-  std::unique_ptr<HumanMotion> motion;
-  if (opt.motion == "lift") {
-    motion = std::make_unique<WaypointMotion>(WaypointMotion::lift(pose_low, pose_high));
-  } else if (opt.motion == "updown") {
-    motion = std::make_unique<WaypointMotion>(WaypointMotion::up_and_down(pose_low, pose_high));
-  } else {
-    std::vector<std::string> names(Human::joint_names.begin(), Human::joint_names.end());
-    motion = std::make_unique<RecordedMotion>(opt.motion, names, pose_low);
-  }
-  const double duration = opt.duration > 0.0 ? opt.duration : motion->duration();
-
-  // The robot's references: for the built-in motions on the box's path
-  // (robot_references.hpp), otherwise the two robot scenes.
-  const bool built_in = opt.motion == "lift" || opt.motion == "updown";
-  const std::vector<Eigen::VectorXd> postures =
-      opt.references_on_the_box_path && built_in
-          ? robot_references_along_the_box<S>(
-                low.inputs.q_robot,
-                [&](double w) { return to_configuration(blend(pose_low, pose_high, w)); },
-                RobotReferenceOptions{opt.reference_postures})
-          : std::vector<Eigen::VectorXd>{low.inputs.q_robot.s, high.inputs.q_robot.s};
-  control::ControllerParameters<S> params = config::controller_parameters<S>(scenario, postures);
-  if (opt.advancement_gain >= 0.0) params.advancement_gain = opt.advancement_gain;
-  const double dt = params.period;
-
-  // The world, starting from the low scene.
-  HumanDynamics hd;
-  const double h_fd = dt;
-  HumanState hs = human_state(*motion, 0.0, h_fd);
-  hd.update(hs);
-  auto hand_poses = [&] {
-    std::vector<Eigen::Isometry3d> X;
-    for (int i : hd.hands) X.push_back(rbd::frame_pose<Human>(hd.ws, S::contacts[i].frame));
-    return X;
+  struct HumanState {
+    rbd::Configuration<Human> q;
+    rbd::Velocity<Human> nu = rbd::Velocity<Human>::Zero();
   };
-  WorldInitialState init;
-  init.p_robot = low.inputs.q_robot.p_IB;
-  init.R_robot = low.inputs.q_robot.R_IB;
-  init.s_robot = low.inputs.q_robot.s;
-  init.p_object = low.inputs.q_object.p_IB;
-  init.R_object = low.inputs.q_object.R_IB;
-  init.X_I_human_hand = hand_poses();
-  WorldOptions wopt;
-  wopt.timestep = dt;
-  wopt.human_weld_solref[0] = opt.human_weld_timeconst;
-  World world(scenario, irs, init, wopt);
-  const double root0 = world.robot_root_height();
 
-  auto controller = std::make_unique<control::CollaborativeController<S>>();
-  if (controller->configure(params) != control::ControllerStatus::ok)
-    throw std::runtime_error(opt.scenario + ": the controller rejected the parameters");
-
-  // The robot's joints: read from and commanded to the world directly, or through the CAN
-  // stack (drive_link.hpp) with the scenario's drives section.
-  std::unique_ptr<DriveLink> link;
-  const std::int64_t period_ns = std::llround(dt * 1e9);
-  std::int64_t can_time0_ns = 0;
-  if (opt.drives == "memory") {
-    const platform::DrivesConfigResult drives = platform::load_drives_config(opt.scenario);
-    if (!drives.ok) throw codegen::InputError(drives.error);
-    link = std::make_unique<DriveLink>(
-        drives.config, std::vector<std::string>(Robot::joint_names.begin(), Robot::joint_names.end()));
-    link->enable(init.s_robot, can_time0_ns, period_ns);
-  } else if (opt.drives != "none") {
-    throw codegen::InputError("--drives: '" + opt.drives + "' is neither none nor memory");
+  static rbd::Configuration<Human> to_configuration(const HumanPose& p) {
+    rbd::Configuration<Human> q;
+    q.p_IB = p.p_IB;
+    q.R_IB = p.R_IB;
+    q.s = p.s;
+    return q;
   }
 
-  auto in = std::make_unique<control::ControllerInputs<S>>();
-  auto out = std::make_unique<control::ControllerOutputs<S>>();
-  std::mt19937 rng(opt.seed);
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  const Eigen::Vector3d g_I(0.0, 0.0, -9.81);
-  std::vector<Vector6d> w_hands(hd.hands.size(), Vector6d::Zero());
-  std::vector<Vector6d> w_alone(hd.hands.size(), Vector6d::Zero());
-  for (auto& w : w_alone) w.head<3>() = Object::total_mass * g_I / static_cast<double>(hd.hands.size());
+  // q(t) and ν(t) by central differences of the motion (step h).
+  static HumanState human_state(const HumanMotion& motion, double t, double h) {
+    const HumanPose a = motion.at(t - h), b = motion.at(t + h);
+    HumanState st;
+    st.q = to_configuration(motion.at(t));
+    st.nu.template head<3>() = (b.p_IB - a.p_IB) / (2 * h);
+    st.nu.template segment<3>(3) = measures::log_so3(b.R_IB * a.R_IB.transpose()) / (2 * h);
+    st.nu.template tail<Human::n_joints>() = (b.s - a.s) / (2 * h);
+    return st;
+  }
 
-  auto fill_inputs = [&](double t) {
-    in->time = t;
-    Eigen::Vector3d p;
-    Eigen::Matrix3d R;
-    Eigen::VectorXd s, nu;
-    world.robot_state(p, R, s, nu);
-    if (link) {  // joint positions and velocities as the drives report them
-      for (int j = 0; j < Robot::n_joints; ++j) {
-        s(j) = link->position(static_cast<std::size_t>(j));
-        nu(6 + j) = link->velocity(static_cast<std::size_t>(j));
+  // Inverse dynamics of the person: from the hand wrenches (what the box applies to each hand,
+  // at the hand frames), the feet wrenches (base rows, minimum norm) and the joint torques.
+  struct HumanDynamics {
+    rbd::Workspace<Human> ws;
+    rbd::MassMatrix<Human> M;
+    rbd::Velocity<Human> h;
+    std::array<rbd::FrameJacobian<Human>, Sizes::n_contacts> J;
+    std::vector<int> hands, feet;  // contact indices in S::contacts
+
+    HumanDynamics() {
+      for (int i = 0; i < Sizes::n_contacts; ++i) {
+        if (S::contacts[i].agent != control::Agent::human) continue;
+        (S::contacts[i].kind == control::ContactKind::foot ? feet : hands).push_back(i);
       }
     }
-    in->q_robot.p_IB = p;
-    in->q_robot.R_IB = R;
-    in->q_robot.s = s;
-    in->nu_robot = nu;
-    world.object_state(p, R, nu);
-    in->q_object.p_IB = p;
-    in->q_object.R_IB = R;
-    in->nu_object = nu;
-    in->q_human = hs.q;
-    in->nu_human = hs.nu;
-    in->human_timestamp = t;
+
+    void update(const HumanState& st) {
+      rbd::forward_kinematics<Human>(st.q, ws);
+      rbd::mass_matrix<Human>(ws, M);
+      rbd::bias_forces<Human>(ws, st.nu, h);
+      for (int i : hands) rbd::frame_jacobian<Human>(ws, S::contacts[i].frame, J[i]);
+      for (int i : feet) rbd::frame_jacobian<Human>(ws, S::contacts[i].frame, J[i]);
+    }
+
+    // Returns the joint torques; writes the feet wrenches (6 per foot contact, in order).
+    Eigen::Matrix<double, Human::n_joints, 1> solve(const rbd::Velocity<Human>& nu_dot,
+                                                    const std::vector<Vector6d>& w_hands,
+                                                    Eigen::VectorXd& w_feet) const {
+      rbd::Velocity<Human> r = M * nu_dot + h;
+      for (std::size_t k = 0; k < hands.size(); ++k) r -= J[hands[k]].transpose() * w_hands[k];
+      Eigen::MatrixXd A(6, 6 * feet.size());
+      for (std::size_t k = 0; k < feet.size(); ++k)
+        A.middleCols(6 * k, 6) = J[feet[k]].template leftCols<6>().transpose();
+      w_feet = A.transpose() * (A * A.transpose()).ldlt().solve(r.template head<6>());
+      for (std::size_t k = 0; k < feet.size(); ++k)
+        r -= J[feet[k]].transpose() * w_feet.segment<6>(6 * k);
+      return r.template tail<Human::n_joints>();
+    }
   };
 
-  SimReport rep;
-  rep.motion = opt.motion;
-  rep.drives = opt.drives;
-  rep.advancement_gain = params.advancement_gain;
-  {
-    auto hands_z = [](const auto& q, auto agent, auto model_tag) {
-      using M = decltype(model_tag);
-      rbd::Workspace<M> ws;
-      rbd::forward_kinematics<M>(q, ws);
-      double z = 0.0;
-      int n = 0;
-      for (const auto& c : S::contacts)
-        if (c.agent == agent && c.kind == control::ContactKind::grasp) {
-          z += rbd::frame_pose<M>(ws, c.frame).translation().z();
-          ++n;
-        }
-      return z / n;
-    };
-    rep.robot_hand_height[0] = hands_z(low.inputs.q_robot, control::Agent::robot, Robot{});
-    rbd::Configuration<Robot> q_top = low.inputs.q_robot;  // the last reference posture
-    q_top.s = postures.back();
-    rep.robot_hand_height[1] = hands_z(q_top, control::Agent::robot, Robot{});
-    rep.human_hand_height[0] = hands_z(to_configuration(pose_low), control::Agent::human, Human{});
-    rep.human_hand_height[1] = hands_z(to_configuration(pose_high), control::Agent::human, Human{});
-  }
-  for (const auto n : S::contact_names) rep.contact_names.emplace_back(n);
-  const int n_ticks = static_cast<int>(std::lround(duration / dt));
-  std::vector<double> tick_ms;
-  tick_ms.reserve(n_ticks);
-  double sum_e2[3]{}, sum_o2 = 0.0, sum_tau2 = 0.0, sum_tau2_alone = 0.0;
-  rep.compression_min = rep.compression_min_robot = rep.planned_compression_min =
-      rep.cop_margin_min = std::numeric_limits<double>::infinity();
-  rep.psi_min = std::numeric_limits<double>::infinity();
-  rep.psi_max = -rep.psi_min;
-  int failed_run = 0;
-  Eigen::VectorXd w_feet;
-  double sum_axis2[3]{};
-  // Following: reference hand heights of the robot at ψ, and the person's hand heights.
-  std::vector<double> z_reference, z_person;
-  z_reference.reserve(n_ticks);
-  z_person.reserve(n_ticks);
-  rbd::Workspace<Robot> ws_reference;
-  rbd::Configuration<Robot> q_reference = low.inputs.q_robot;
-  auto mean_height = [](const auto& positions) {
-    double z = 0.0;
-    for (const auto& p : positions) z += p.z();
-    return z / static_cast<double>(positions.size());
-  };
-  for (int k = 0; k < n_ticks; ++k) {
-    const double t = k * dt;
-    // The person at t, and what the box did to their hands in the last step.
-    hs = human_state(*motion, t, h_fd);
-    const HumanState hs_prev = human_state(*motion, t - h_fd, h_fd);
-    const HumanState hs_next = human_state(*motion, t + h_fd, h_fd);
-    const rbd::Velocity<Human> nu_dot = (hs_next.nu - hs_prev.nu) / (2 * h_fd);
-    hd.update(hs_next);
-    const Vector6d L_next = rbd::centroidal_momentum<Human>(hd.ws, hs_next.nu);
-    hd.update(hs_prev);
-    const Vector6d L_prev = rbd::centroidal_momentum<Human>(hd.ws, hs_prev.nu);
+  // robot_arms, human_arms: the arm joints the standing scenes move (config::StandingScene).
+  static SimReport run(const SimOptions& opt, std::vector<SimSample>* log,
+                       const std::function<void(double, double, const SimSample&)>& progress,
+                       const config::ArmJoints& robot_arms = config::find_arm_joints<Robot>(),
+                       const config::ArmJoints& human_arms = config::find_arm_joints<Human>()) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    const codegen::Scenario scenario = codegen::load_scenario(opt.scenario);
+    const std::vector<codegen::ModelIR> irs = codegen::build_scenario_ir(scenario);
+    for (const auto& ir : irs)
+      if ((ir.name == "robot" && ir.n_joints() != Robot::n_joints) ||
+          (ir.name == "human" && ir.n_joints() != Human::n_joints))
+        throw codegen::InputError(opt.scenario + ": agents." + ir.name + ": " +
+                                  std::to_string(ir.n_joints()) +
+                                  " joints, the kernels were generated for another count");
+    // The robot's reference postures and the person's low and high postures come from
+    // standing scenes at the configured heights; the world starts from the robot's low scene.
+    using Scene = config::StandingScene<S>;
+    const Scene low =
+        Scene::make(scenario, robot_arms, human_arms, opt.robot_heights[0], opt.robot_elbow_margin);
+    const Scene high =
+        Scene::make(scenario, robot_arms, human_arms, opt.robot_heights[1], opt.robot_elbow_margin);
+    const Scene human_low = Scene::make(scenario, robot_arms, human_arms, opt.human_heights[0]);
+    const Scene human_high = Scene::make(scenario, robot_arms, human_arms, opt.human_heights[1]);
+    HumanPose pose_low, pose_high;
+    pose_low.p_IB = human_low.inputs.q_human.p_IB;
+    pose_low.R_IB = human_low.inputs.q_human.R_IB;
+    pose_low.s = human_low.inputs.q_human.s;
+    pose_high = pose_low;
+    pose_high.p_IB.z() = human_high.inputs.q_human.p_IB.z();  // feet stay where they are
+    pose_high.s = human_high.inputs.q_human.s;
+    std::unique_ptr<HumanMotion> motion;
+    if (opt.motion == "lift") {
+      motion = std::make_unique<WaypointMotion>(WaypointMotion::lift(pose_low, pose_high));
+    } else if (opt.motion == "updown") {
+      motion = std::make_unique<WaypointMotion>(WaypointMotion::up_and_down(pose_low, pose_high));
+    } else {
+      std::vector<std::string> names(Human::joint_names.begin(), Human::joint_names.end());
+      motion = std::make_unique<RecordedMotion>(opt.motion, names, pose_low);
+    }
+    const double duration = opt.duration > 0.0 ? opt.duration : motion->duration();
+
+    // The robot's references: for the built-in motions on the box's path
+    // (robot_references.hpp), otherwise the two robot scenes.
+    const bool built_in = opt.motion == "lift" || opt.motion == "updown";
+    const std::vector<Eigen::VectorXd> postures =
+        opt.references_on_the_box_path && built_in
+            ? robot_references_along_the_box<S>(
+                  low.inputs.q_robot,
+                  [&](double w) { return to_configuration(blend(pose_low, pose_high, w)); },
+                  RobotReferenceOptions{opt.reference_postures})
+            : std::vector<Eigen::VectorXd>{low.inputs.q_robot.s, high.inputs.q_robot.s};
+    control::ControllerParameters<S> params = config::controller_parameters<S>(scenario, postures);
+    if (opt.advancement_gain >= 0.0) params.advancement_gain = opt.advancement_gain;
+    const double dt = params.period;
+
+    // The world, starting from the low scene.
+    HumanDynamics hd;
+    const double h_fd = dt;
+    HumanState hs = human_state(*motion, 0.0, h_fd);
     hd.update(hs);
-    const auto X_hands = hand_poses();
-    {
-      int kh = 0;
-      for (int g = 0; g < static_cast<int>(world.grasps().size()); ++g) {
-        if (world.grasps()[g].robot) continue;
-        const Vector6d w = world.grasp_wrench_on_object(g);
-        const Eigen::Vector3d p_hand = X_hands[kh].translation();
-        Vector6d on_hand;
-        on_hand.head<3>() = -w.head<3>();
-        on_hand.tail<3>() = -(w.tail<3>() + (world.handle_position(g) - p_hand).cross(w.head<3>()));
-        w_hands[kh++] = on_hand;
-      }
-    }
-    const auto tau_h = hd.solve(nu_dot, w_hands, w_feet);
-    Eigen::VectorXd w_feet_alone;
-    const auto tau_h_alone = hd.solve(nu_dot, w_alone, w_feet_alone);
-    if (opt.keep_hand_orientation) {
-      // The person's wrists keep the box's orientation: the grips move with the hand frames'
-      // positions and keep their initial orientations.
-      std::vector<Eigen::Isometry3d> X_grips = X_hands;
-      for (std::size_t i = 0; i < X_grips.size(); ++i) X_grips[i].linear() = init.X_I_human_hand[i].linear();
-      world.set_human_hands(X_grips);
-    } else {
-      world.set_human_hands(X_hands);
+    auto hand_poses = [&] {
+      std::vector<Eigen::Isometry3d> X;
+      for (int i : hd.hands) X.push_back(rbd::frame_pose<Human>(hd.ws, S::contacts[i].frame));
+      return X;
+    };
+    WorldInitialState init;
+    init.p_robot = low.inputs.q_robot.p_IB;
+    init.R_robot = low.inputs.q_robot.R_IB;
+    init.s_robot = low.inputs.q_robot.s;
+    init.p_object = low.inputs.q_object.p_IB;
+    init.R_object = low.inputs.q_object.R_IB;
+    init.X_I_human_hand = hand_poses();
+    WorldOptions wopt;
+    wopt.timestep = dt;
+    wopt.human_weld_solref[0] = opt.human_weld_timeconst;
+    World world(scenario, irs, init, wopt);
+    const double root0 = world.robot_root_height();
+
+    auto controller = std::make_unique<control::CollaborativeController<S>>();
+    if (controller->configure(params) != control::ControllerStatus::ok)
+      throw std::runtime_error(opt.scenario + ": the controller rejected the parameters");
+
+    // The robot's joints: read from and commanded to the world directly, or through the CAN
+    // stack (drive_link.hpp) with the scenario's drives section.
+    std::unique_ptr<DriveLink> link;
+    const std::int64_t period_ns = std::llround(dt * 1e9);
+    std::int64_t can_time0_ns = 0;
+    if (opt.drives == "memory") {
+      const platform::DrivesConfigResult drives = platform::load_drives_config(opt.scenario);
+      if (!drives.ok) throw codegen::InputError(drives.error);
+      link = std::make_unique<DriveLink>(
+          drives.config, std::vector<std::string>(Robot::joint_names.begin(), Robot::joint_names.end()));
+      link->enable(init.s_robot, can_time0_ns, period_ns);
+    } else if (opt.drives != "none") {
+      throw codegen::InputError("--drives: '" + opt.drives + "' is neither none nor memory");
     }
 
-    const std::int64_t now_ns = can_time0_ns + k * period_ns;
-    if (link) link->receive(now_ns);
-    fill_inputs(t);
-    for (int i = 0; i < w_feet.size(); ++i)
-      in->shoe_wrenches(i) =
-          w_feet(i) + gauss(rng) * ((i % 6) < 3 ? opt.shoe_force_noise : opt.shoe_moment_noise);
-    in->human_momentum_rate = (L_next - L_prev) / (2 * h_fd);
+    auto in = std::make_unique<control::ControllerInputs<S>>();
+    auto out = std::make_unique<control::ControllerOutputs<S>>();
+    std::mt19937 rng(opt.seed);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    const Eigen::Vector3d g_I(0.0, 0.0, -9.81);
+    std::vector<Vector6d> w_hands(hd.hands.size(), Vector6d::Zero());
+    std::vector<Vector6d> w_alone(hd.hands.size(), Vector6d::Zero());
+    for (auto& w : w_alone) w.head<3>() = Object::total_mass * g_I / static_cast<double>(hd.hands.size());
 
-    if (k == 0 && controller->activate(*in, 0.0) != control::ControllerStatus::ok)
-      throw std::runtime_error("the controller refused to activate on the initial scene");
-    const auto c0 = std::chrono::steady_clock::now();
-    const control::TickStatus status = controller->tick(*in, *out);
-    tick_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
-    if (status == control::TickStatus::invalid_input || status == control::TickStatus::not_active) {
-      rep.failed = true;
-      rep.failure = "controller tick status " + std::to_string(static_cast<int>(status)) + " at t = " +
-                    std::to_string(t) + " s";
-      break;
-    }
-    if (status != control::TickStatus::ok) ++rep.qp_failed_ticks;
-    failed_run = status == control::TickStatus::ok ? 0 : failed_run + 1;
-    const Eigen::VectorXd tau = out->tau_robot;
-    for (int j = 0; j < tau.size(); ++j) {
-      const double ratio = std::abs(tau(j)) / world.effort_limits()(j);
-      rep.torque_ratio_max = std::max(rep.torque_ratio_max, ratio);
-    }
-    if (link) {
-      Eigen::Vector3d p_w;
-      Eigen::Matrix3d R_w;
-      Eigen::VectorXd s_w, nu_w;
-      world.robot_state(p_w, R_w, s_w, nu_w);
-      link->send(tau, now_ns);
-      link->drives(s_w, nu_w.tail(Robot::n_joints), now_ns + period_ns / 10);
-      Eigen::VectorXd applied(tau.size());
-      for (int j = 0; j < tau.size(); ++j) applied(j) = link->applied_torque(static_cast<std::size_t>(j));
-      world.set_robot_torques(applied);
-    } else {
-      world.set_robot_torques(tau);
-    }
-    world.step();
-
-    // Measures of the state the step started from.
-    SimSample smp;
-    smp.time = t;
-    for (int a = 0; a < 3; ++a) {
-      smp.p_object[a] = in->q_object.p_IB(a);
-      smp.p_object_des[a] = out->p_object_des(a);
-      smp.error[a] = out->object_position_error(a);
-      rep.position_error[a].max = std::max(rep.position_error[a].max, std::abs(smp.error[a]));
-      sum_e2[a] += smp.error[a] * smp.error[a];
-    }
-    smp.orientation_error = std::asin(std::min(1.0, out->object_orientation_error.norm()));
-    rep.orientation_error.max = std::max(rep.orientation_error.max, smp.orientation_error);
-    sum_o2 += smp.orientation_error * smp.orientation_error;
-    for (int a = 0; a < 3; ++a) {
-      const double e = out->object_orientation_error(a);
-      rep.orientation_axis[a].max = std::max(rep.orientation_axis[a].max, std::abs(e));
-      sum_axis2[a] += e * e;
-    }
-    {
-      q_reference.s = out->s_des;
-      rbd::forward_kinematics<Robot>(q_reference, ws_reference);
-      std::vector<Eigen::Vector3d> p_hands;
-      for (const auto& c : S::contacts)
-        if (c.agent == control::Agent::robot && c.kind == control::ContactKind::grasp)
-          p_hands.push_back(rbd::frame_position<Robot>(ws_reference, c.frame));
-      z_reference.push_back(mean_height(p_hands));
-      std::vector<Eigen::Vector3d> p_person;
-      for (const auto& X : X_hands) p_person.push_back(X.translation());
-      z_person.push_back(mean_height(p_person));
-    }
-    smp.psi = out->psi;
-    rep.psi_min = std::min(rep.psi_min, smp.psi);
-    rep.psi_max = std::max(rep.psi_max, smp.psi);
-    smp.compression_min = std::numeric_limits<double>::infinity();
-    for (int g = 0; g < static_cast<int>(world.grasps().size()); ++g) {
-      const GraspWeld& gw = world.grasps()[g];
-      const Eigen::Vector3d n_I = world.handle_rotation(g) * gw.normal_O;
-      const double c = world.grasp_wrench_on_object(g).head<3>().dot(n_I);
-      // Only the robot squeezes in simulation (the person's welds are kinematic).
-      if (gw.robot) smp.compression_min = std::min(smp.compression_min, c);
-      // f* is what the box applies to the hand: compression along −n.
-      const double planned = -out->wrenches.template segment<3>(6 * gw.contact_index).dot(n_I);
-      rep.planned_compression_min = std::min(rep.planned_compression_min, planned);
-    }
-    // The simulated forces count once the welds have settled (SimOptions::force_settle_time).
-    const bool settled = t >= opt.force_settle_time;
-    if (settled) rep.compression_min = std::min(rep.compression_min, smp.compression_min);
-    rep.compression_min_robot = rep.compression_min;
-    const Eigen::Vector3d com = world.robot_com();
-    for (int a = 0; a < 3; ++a) {
-      smp.robot_com[a] = com(a);
-      smp.robot_com_des[a] = out->p_com_des(a);
-    }
-    smp.human_torque_norm = tau_h.norm();
-    smp.human_torque_norm_alone = tau_h_alone.norm();
-    sum_tau2 += tau_h.squaredNorm();
-    sum_tau2_alone += tau_h_alone.squaredNorm();
-    {
-      double n_total = 0.0;
-      Eigen::Vector2d cop = Eigen::Vector2d::Zero();
-      std::vector<Eigen::Vector2d> corners;
-      for (const auto& f : world.robot_feet())
-        if (f.normal_force > 1.0) {
-          n_total += f.normal_force;
-          cop += f.normal_force * f.cop.head<2>();
-          corners.insert(corners.end(), f.corners.begin(), f.corners.end());
+    auto fill_inputs = [&](double t) {
+      in->time = t;
+      Eigen::Vector3d p;
+      Eigen::Matrix3d R;
+      Eigen::VectorXd s, nu;
+      world.robot_state(p, R, s, nu);
+      if (link) {  // joint positions and velocities as the drives report them
+        for (int j = 0; j < Robot::n_joints; ++j) {
+          s(j) = link->position(static_cast<std::size_t>(j));
+          nu(6 + j) = link->velocity(static_cast<std::size_t>(j));
         }
-      if (n_total > 0.0) {
-        smp.robot_cop[0] = cop.x() / n_total;
-        smp.robot_cop[1] = cop.y() / n_total;
       }
-      smp.cop_margin = n_total > 0.0 ? measures::hull_margin(corners, cop / n_total)
-                                     : -std::numeric_limits<double>::infinity();
-      if (settled) rep.cop_margin_min = std::min(rep.cop_margin_min, smp.cop_margin);
-    }
-    smp.tick_status = static_cast<int>(status);
-    smp.tick_ms = tick_ms.back();
-    smp.wrenches.assign(out->wrenches.data(), out->wrenches.data() + out->wrenches.size());
-    if (log && k % std::max(1, opt.log_every) == 0) log->push_back(smp);
-    if (progress && k % 100 == 0) progress(t, duration, smp);
-    rep.ticks = k + 1;
+      in->q_robot.p_IB = p;
+      in->q_robot.R_IB = R;
+      in->q_robot.s = s;
+      in->nu_robot = nu;
+      world.object_state(p, R, nu);
+      in->q_object.p_IB = p;
+      in->q_object.R_IB = R;
+      in->nu_object = nu;
+      in->q_human = hs.q;
+      in->nu_human = hs.nu;
+      in->human_timestamp = t;
+    };
 
-    // Failure.
-    const double root = world.robot_root_height();
-    const Eigen::Vector3d p_obj(smp.p_object[0], smp.p_object[1], smp.p_object[2]);
-    if (root < opt.fall_height_ratio * root0) {
-      rep.failed = true;
-      rep.failure = "the robot fell: root height " + std::to_string(root) + " m at t = " + std::to_string(t) + " s";
-    } else if (p_obj.z() < out->p_object_des.z() - opt.box_drop) {
-      rep.failed = true;
-      rep.failure = "the box dropped: " + std::to_string(out->p_object_des.z() - p_obj.z()) +
-                    " m below its desired height at t = " + std::to_string(t) + " s";
-    } else if (failed_run > opt.qp_failure_ticks) {
-      rep.failed = true;
-      rep.failure = "the QP failed for " + std::to_string(failed_run) + " consecutive ticks at t = " +
-                    std::to_string(t) + " s";
+    SimReport rep;
+    rep.motion = opt.motion;
+    rep.drives = opt.drives;
+    rep.advancement_gain = params.advancement_gain;
+    {
+      auto hands_z = [](const auto& q, auto agent, auto model_tag) {
+        using M = decltype(model_tag);
+        rbd::Workspace<M> ws;
+        rbd::forward_kinematics<M>(q, ws);
+        double z = 0.0;
+        int n = 0;
+        for (const auto& c : S::contacts)
+          if (c.agent == agent && c.kind == control::ContactKind::grasp) {
+            z += rbd::frame_pose<M>(ws, c.frame).translation().z();
+            ++n;
+          }
+        return z / n;
+      };
+      rep.robot_hand_height[0] = hands_z(low.inputs.q_robot, control::Agent::robot, Robot{});
+      rbd::Configuration<Robot> q_top = low.inputs.q_robot;  // the last reference posture
+      q_top.s = postures.back();
+      rep.robot_hand_height[1] = hands_z(q_top, control::Agent::robot, Robot{});
+      rep.human_hand_height[0] = hands_z(to_configuration(pose_low), control::Agent::human, Human{});
+      rep.human_hand_height[1] = hands_z(to_configuration(pose_high), control::Agent::human, Human{});
     }
-    if (rep.failed) break;
+    for (const auto n : S::contact_names) rep.contact_names.emplace_back(n);
+    const int n_ticks = static_cast<int>(std::lround(duration / dt));
+    std::vector<double> tick_ms;
+    tick_ms.reserve(n_ticks);
+    double sum_e2[3]{}, sum_o2 = 0.0, sum_tau2 = 0.0, sum_tau2_alone = 0.0;
+    rep.compression_min = rep.compression_min_robot = rep.planned_compression_min =
+        rep.cop_margin_min = std::numeric_limits<double>::infinity();
+    rep.psi_min = std::numeric_limits<double>::infinity();
+    rep.psi_max = -rep.psi_min;
+    int failed_run = 0;
+    Eigen::VectorXd w_feet;
+    double sum_axis2[3]{};
+    // Following: reference hand heights of the robot at ψ, and the person's hand heights.
+    std::vector<double> z_reference, z_person;
+    z_reference.reserve(n_ticks);
+    z_person.reserve(n_ticks);
+    rbd::Workspace<Robot> ws_reference;
+    rbd::Configuration<Robot> q_reference = low.inputs.q_robot;
+    auto mean_height = [](const auto& positions) {
+      double z = 0.0;
+      for (const auto& p : positions) z += p.z();
+      return z / static_cast<double>(positions.size());
+    };
+    for (int k = 0; k < n_ticks; ++k) {
+      const double t = k * dt;
+      // The person at t, and what the box did to their hands in the last step.
+      hs = human_state(*motion, t, h_fd);
+      const HumanState hs_prev = human_state(*motion, t - h_fd, h_fd);
+      const HumanState hs_next = human_state(*motion, t + h_fd, h_fd);
+      const rbd::Velocity<Human> nu_dot = (hs_next.nu - hs_prev.nu) / (2 * h_fd);
+      hd.update(hs_next);
+      const Vector6d L_next = rbd::centroidal_momentum<Human>(hd.ws, hs_next.nu);
+      hd.update(hs_prev);
+      const Vector6d L_prev = rbd::centroidal_momentum<Human>(hd.ws, hs_prev.nu);
+      hd.update(hs);
+      const auto X_hands = hand_poses();
+      {
+        int kh = 0;
+        for (int g = 0; g < static_cast<int>(world.grasps().size()); ++g) {
+          if (world.grasps()[g].robot) continue;
+          const Vector6d w = world.grasp_wrench_on_object(g);
+          const Eigen::Vector3d p_hand = X_hands[kh].translation();
+          Vector6d on_hand;
+          on_hand.head<3>() = -w.head<3>();
+          on_hand.tail<3>() = -(w.tail<3>() + (world.handle_position(g) - p_hand).cross(w.head<3>()));
+          w_hands[kh++] = on_hand;
+        }
+      }
+      const auto tau_h = hd.solve(nu_dot, w_hands, w_feet);
+      Eigen::VectorXd w_feet_alone;
+      const auto tau_h_alone = hd.solve(nu_dot, w_alone, w_feet_alone);
+      if (opt.keep_hand_orientation) {
+        // The person's wrists keep the box's orientation: the grips move with the hand frames'
+        // positions and keep their initial orientations.
+        std::vector<Eigen::Isometry3d> X_grips = X_hands;
+        for (std::size_t i = 0; i < X_grips.size(); ++i) X_grips[i].linear() = init.X_I_human_hand[i].linear();
+        world.set_human_hands(X_grips);
+      } else {
+        world.set_human_hands(X_hands);
+      }
+
+      const std::int64_t now_ns = can_time0_ns + k * period_ns;
+      if (link) link->receive(now_ns);
+      fill_inputs(t);
+      for (int i = 0; i < w_feet.size(); ++i)
+        in->shoe_wrenches(i) =
+            w_feet(i) + gauss(rng) * ((i % 6) < 3 ? opt.shoe_force_noise : opt.shoe_moment_noise);
+      in->human_momentum_rate = (L_next - L_prev) / (2 * h_fd);
+
+      if (k == 0 && controller->activate(*in, 0.0) != control::ControllerStatus::ok)
+        throw std::runtime_error("the controller refused to activate on the initial scene");
+      const auto c0 = std::chrono::steady_clock::now();
+      const control::TickStatus status = controller->tick(*in, *out);
+      tick_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
+      if (status == control::TickStatus::invalid_input || status == control::TickStatus::not_active) {
+        rep.failed = true;
+        rep.failure = "controller tick status " + std::to_string(static_cast<int>(status)) + " at t = " +
+                      std::to_string(t) + " s";
+        break;
+      }
+      if (status != control::TickStatus::ok) ++rep.qp_failed_ticks;
+      failed_run = status == control::TickStatus::ok ? 0 : failed_run + 1;
+      const Eigen::VectorXd tau = out->tau_robot;
+      for (int j = 0; j < tau.size(); ++j) {
+        const double ratio = std::abs(tau(j)) / world.effort_limits()(j);
+        rep.torque_ratio_max = std::max(rep.torque_ratio_max, ratio);
+      }
+      if (link) {
+        Eigen::Vector3d p_w;
+        Eigen::Matrix3d R_w;
+        Eigen::VectorXd s_w, nu_w;
+        world.robot_state(p_w, R_w, s_w, nu_w);
+        link->send(tau, now_ns);
+        link->drives(s_w, nu_w.tail(Robot::n_joints), now_ns + period_ns / 10);
+        Eigen::VectorXd applied(tau.size());
+        for (int j = 0; j < tau.size(); ++j) applied(j) = link->applied_torque(static_cast<std::size_t>(j));
+        world.set_robot_torques(applied);
+      } else {
+        world.set_robot_torques(tau);
+      }
+      world.step();
+
+      // Measures of the state the step started from.
+      SimSample smp;
+      smp.time = t;
+      for (int a = 0; a < 3; ++a) {
+        smp.p_object[a] = in->q_object.p_IB(a);
+        smp.p_object_des[a] = out->p_object_des(a);
+        smp.error[a] = out->object_position_error(a);
+        rep.position_error[a].max = std::max(rep.position_error[a].max, std::abs(smp.error[a]));
+        sum_e2[a] += smp.error[a] * smp.error[a];
+      }
+      smp.orientation_error = std::asin(std::min(1.0, out->object_orientation_error.norm()));
+      rep.orientation_error.max = std::max(rep.orientation_error.max, smp.orientation_error);
+      sum_o2 += smp.orientation_error * smp.orientation_error;
+      for (int a = 0; a < 3; ++a) {
+        const double e = out->object_orientation_error(a);
+        rep.orientation_axis[a].max = std::max(rep.orientation_axis[a].max, std::abs(e));
+        sum_axis2[a] += e * e;
+      }
+      {
+        q_reference.s = out->s_des;
+        rbd::forward_kinematics<Robot>(q_reference, ws_reference);
+        std::vector<Eigen::Vector3d> p_hands;
+        for (const auto& c : S::contacts)
+          if (c.agent == control::Agent::robot && c.kind == control::ContactKind::grasp)
+            p_hands.push_back(rbd::frame_position<Robot>(ws_reference, c.frame));
+        z_reference.push_back(mean_height(p_hands));
+        std::vector<Eigen::Vector3d> p_person;
+        for (const auto& X : X_hands) p_person.push_back(X.translation());
+        z_person.push_back(mean_height(p_person));
+      }
+      smp.psi = out->psi;
+      rep.psi_min = std::min(rep.psi_min, smp.psi);
+      rep.psi_max = std::max(rep.psi_max, smp.psi);
+      smp.compression_min = std::numeric_limits<double>::infinity();
+      for (int g = 0; g < static_cast<int>(world.grasps().size()); ++g) {
+        const GraspWeld& gw = world.grasps()[g];
+        const Eigen::Vector3d n_I = world.handle_rotation(g) * gw.normal_O;
+        const double c = world.grasp_wrench_on_object(g).head<3>().dot(n_I);
+        // Only the robot squeezes in simulation (the person's welds are kinematic).
+        if (gw.robot) smp.compression_min = std::min(smp.compression_min, c);
+        // f* is what the box applies to the hand: compression along −n.
+        const double planned = -out->wrenches.template segment<3>(6 * gw.contact_index).dot(n_I);
+        rep.planned_compression_min = std::min(rep.planned_compression_min, planned);
+      }
+      // The simulated forces count once the welds have settled (SimOptions::force_settle_time).
+      const bool settled = t >= opt.force_settle_time;
+      if (settled) rep.compression_min = std::min(rep.compression_min, smp.compression_min);
+      rep.compression_min_robot = rep.compression_min;
+      const Eigen::Vector3d com = world.robot_com();
+      for (int a = 0; a < 3; ++a) {
+        smp.robot_com[a] = com(a);
+        smp.robot_com_des[a] = out->p_com_des(a);
+      }
+      smp.human_torque_norm = tau_h.norm();
+      smp.human_torque_norm_alone = tau_h_alone.norm();
+      sum_tau2 += tau_h.squaredNorm();
+      sum_tau2_alone += tau_h_alone.squaredNorm();
+      {
+        double n_total = 0.0;
+        Eigen::Vector2d cop = Eigen::Vector2d::Zero();
+        std::vector<Eigen::Vector2d> corners;
+        for (const auto& f : world.robot_feet())
+          if (f.normal_force > 1.0) {
+            n_total += f.normal_force;
+            cop += f.normal_force * f.cop.head<2>();
+            corners.insert(corners.end(), f.corners.begin(), f.corners.end());
+          }
+        if (n_total > 0.0) {
+          smp.robot_cop[0] = cop.x() / n_total;
+          smp.robot_cop[1] = cop.y() / n_total;
+        }
+        smp.cop_margin = n_total > 0.0 ? measures::hull_margin(corners, cop / n_total)
+                                       : -std::numeric_limits<double>::infinity();
+        if (settled) rep.cop_margin_min = std::min(rep.cop_margin_min, smp.cop_margin);
+      }
+      smp.tick_status = static_cast<int>(status);
+      smp.tick_ms = tick_ms.back();
+      smp.wrenches.assign(out->wrenches.data(), out->wrenches.data() + out->wrenches.size());
+      if (log && k % std::max(1, opt.log_every) == 0) log->push_back(smp);
+      if (progress && k % 100 == 0) progress(t, duration, smp);
+      rep.ticks = k + 1;
+
+      // Failure.
+      const double root = world.robot_root_height();
+      const Eigen::Vector3d p_obj(smp.p_object[0], smp.p_object[1], smp.p_object[2]);
+      if (root < opt.fall_height_ratio * root0) {
+        rep.failed = true;
+        rep.failure = "the robot fell: root height " + std::to_string(root) + " m at t = " + std::to_string(t) + " s";
+      } else if (p_obj.z() < out->p_object_des.z() - opt.box_drop) {
+        rep.failed = true;
+        rep.failure = "the box dropped: " + std::to_string(out->p_object_des.z() - p_obj.z()) +
+                      " m below its desired height at t = " + std::to_string(t) + " s";
+      } else if (failed_run > opt.qp_failure_ticks) {
+        rep.failed = true;
+        rep.failure = "the QP failed for " + std::to_string(failed_run) + " consecutive ticks at t = " +
+                      std::to_string(t) + " s";
+      }
+      if (rep.failed) break;
+    }
+    const double n = std::max(1, rep.ticks);
+    for (int a = 0; a < 3; ++a) rep.position_error[a].rms = std::sqrt(sum_e2[a] / n);
+    rep.orientation_error.rms = std::sqrt(sum_o2 / n);
+    for (int a = 0; a < 3; ++a) rep.orientation_axis[a].rms = std::sqrt(sum_axis2[a] / n);
+    measure_following(z_reference, z_person, dt, rep);
+    rep.human_torque_rms = std::sqrt(sum_tau2 / n);
+    rep.human_torque_rms_alone = std::sqrt(sum_tau2_alone / n);
+    rep.human_torque_reduction =
+        rep.human_torque_rms_alone > 0.0 ? 100.0 * (1.0 - rep.human_torque_rms / rep.human_torque_rms_alone) : 0.0;
+    rep.torque_limit_exceeded = rep.torque_ratio_max > 1.0;
+    rep.duration = rep.ticks * dt;
+    rep.tick_ms_p50 = measures::percentile(tick_ms, 0.5);
+    rep.tick_ms_p99 = measures::percentile(tick_ms, 0.99);
+    rep.tick_ms_max = tick_ms.empty() ? 0.0 : *std::max_element(tick_ms.begin(), tick_ms.end());
+    rep.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return rep;
   }
-  const double n = std::max(1, rep.ticks);
-  for (int a = 0; a < 3; ++a) rep.position_error[a].rms = std::sqrt(sum_e2[a] / n);
-  rep.orientation_error.rms = std::sqrt(sum_o2 / n);
-  for (int a = 0; a < 3; ++a) rep.orientation_axis[a].rms = std::sqrt(sum_axis2[a] / n);
-  measure_following(z_reference, z_person, dt, rep);
-  rep.human_torque_rms = std::sqrt(sum_tau2 / n);
-  rep.human_torque_rms_alone = std::sqrt(sum_tau2_alone / n);
-  rep.human_torque_reduction =
-      rep.human_torque_rms_alone > 0.0 ? 100.0 * (1.0 - rep.human_torque_rms / rep.human_torque_rms_alone) : 0.0;
-  rep.torque_limit_exceeded = rep.torque_ratio_max > 1.0;
-  rep.duration = rep.ticks * dt;
-  rep.tick_ms_p50 = measures::percentile(tick_ms, 0.5);
-  rep.tick_ms_p99 = measures::percentile(tick_ms, 0.99);
-  rep.tick_ms_max = tick_ms.empty() ? 0.0 : *std::max_element(tick_ms.begin(), tick_ms.end());
-  rep.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  return rep;
-}
 
 };
 
