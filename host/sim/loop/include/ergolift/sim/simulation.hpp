@@ -32,10 +32,11 @@ struct SimOptions {
   double shoe_force_noise = 0.0;    // N, standard deviation per force component
   double shoe_moment_noise = 0.0;   // N m, per moment component
   unsigned seed = 1;
-  // Box heights (m above the soles) of the standing scenes (config::StandingScene) that give
-  // the robot's two reference postures and the person's low and high postures. The scenes
-  // stand straight (no squat), so the heights are those the agents' arms reach; both rises
-  // should be equal for trajectory advancement to follow the person consistently.
+  // Box heights (m above the soles) of the standing scenes (config::StandingScene): the
+  // robot's low scene, where the world starts, and the person's low and high postures, which
+  // the built-in motions blend between. The robot's high scene is its second reference
+  // posture only for a motion file (references_on_the_box_path below). The scenes stand
+  // straight (no squat), so the heights are those the agents' arms reach.
   double robot_heights[2] = {0.60, 0.75};
   double human_heights[2] = {0.95, 1.10};
   // The robot scenes keep the elbows this far (rad) inside their limits. A straight arm is a
