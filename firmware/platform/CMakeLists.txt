@@ -1,7 +1,9 @@
 # Linux side of the robot computer's CAN: transports (SocketCAN, in-memory bus, UDP tunnel,
 # candump-log record and replay), the drives configuration and the bus plan check.
 add_library(ergolift_platform_can STATIC
+  src/atomic_file.cpp
   src/memory_bus.cpp
+  src/udp_socket.cpp
   src/udp_tunnel.cpp
   src/socketcan.cpp
   src/candump_log.cpp

@@ -1,9 +1,14 @@
-# ergolift-rt: the robot computer's program, built for one generated scenario.
+# The robot computer's loop: the drives' master on a transport and the cycle messages
+# (ergolift_rt, shared with the simulator), and ergolift-rt, built for one generated scenario.
+add_library(ergolift_rt STATIC src/drive_bus.cpp src/trace.cpp)
+target_include_directories(ergolift_rt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ergolift_rt PUBLIC ergolift_core ergolift_platform_can)
+
 set(ERGOLIFT_RT_SCENARIO paper CACHE STRING "Generated scenario ergolift-rt is built for")
 
-add_executable(ergolift-rt main.cpp bench.cpp)
+add_executable(ergolift-rt main.cpp bench.cpp run.cpp)
 target_link_libraries(ergolift-rt PRIVATE ergolift_config ergolift_controller_${ERGOLIFT_RT_SCENARIO}
-                      ergolift_heap_counter)
+                      ergolift_heap_counter ergolift_rt)
 target_compile_definitions(ergolift-rt PRIVATE
   ERGOLIFT_RT_CONTROLLER_HEADER="ergolift/gen/${ERGOLIFT_RT_SCENARIO}/controller.hpp"
   ERGOLIFT_RT_SCENARIO_TYPE=ergolift::gen::${ERGOLIFT_RT_SCENARIO}::Scenario

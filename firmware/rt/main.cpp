@@ -1,12 +1,17 @@
 // ergolift-rt: the real-time loop on the robot computer.
 //   ergolift-rt bench [--scenario FILE] [--references FILE] [--ticks N] [--json]
+//   ergolift-rt run --can udp:LOCAL:PEER|replay:DIR ...   (run.cpp)
 #include <cstring>
 #include <iostream>
 
 #include "bench.hpp"
+#include "run.hpp"
 
 int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "bench") == 0) return ergolift::rt::run_bench(argc - 1, argv + 1);
-  std::cerr << "usage: ergolift-rt bench [--scenario FILE] [--references FILE] [--ticks N] [--json]\n";
+  if (argc >= 2 && std::strcmp(argv[1], "run") == 0) return ergolift::rt::run_loop(argc - 1, argv + 1);
+  std::cerr << "usage: ergolift-rt bench [--scenario FILE] [--references FILE] [--ticks N] [--json]\n"
+               "       ergolift-rt run --can udp:LOCAL:PEER --sensors udp:LOCAL:PEER --references FILE [...]\n"
+               "       ergolift-rt run --can replay:DIR [...]\n";
   return 2;
 }

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "ergolift/platform/atomic_file.hpp"
+
 namespace ergolift::platform {
 namespace {
 
@@ -280,29 +282,7 @@ std::string format_candump(const CandumpLog& log) {
 }
 
 bool write_candump(const std::string& path, const CandumpLog& log, std::string& error) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = temporary + ": cannot open for writing";
-      return false;
-    }
-    out << format_candump(log);
-    out.flush();
-    if (!out) {
-      error = temporary + ": write failed";
-      std::filesystem::remove(temporary);
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    error = path + ": cannot rename the temporary log into place: " + ec.message();
-    std::filesystem::remove(temporary);
-    return false;
-  }
-  return true;
+  return write_file_atomically(path, format_candump(log), error);
 }
 
 ReplayTransport::ReplayTransport(CandumpLog log, std::size_t sent_capacity)

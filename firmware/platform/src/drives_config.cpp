@@ -287,4 +287,21 @@ DrivesConfigResult load_drives_config(const std::string& path) {
   return parse_drives_config(text.str(), path);
 }
 
+bool order_drives(const DrivesConfig& config, const std::vector<std::string>& joints,
+                  DrivesConfig& ordered, std::string& error) {
+  ordered = config;
+  ordered.joints.clear();
+  for (const auto& name : joints) {
+    const JointDriveConfig* found = nullptr;
+    for (const auto& j : config.joints)
+      if (j.name == name) found = &j;
+    if (found == nullptr) {
+      error = config.path + ": drives.joints: no drive for the robot joint '" + name + "'";
+      return false;
+    }
+    ordered.joints.push_back(*found);
+  }
+  return true;
+}
+
 }  // namespace ergolift::platform

@@ -5,8 +5,8 @@ add_executable(test_can_protocol
   codec_test.cpp
   master_test.cpp
   simulated_drive_test.cpp
-  drive_link_test.cpp)
-target_link_libraries(test_can_protocol PRIVATE ergolift_core ergolift_sim_drives
+  drive_bus_test.cpp)
+target_link_libraries(test_can_protocol PRIVATE ergolift_core ergolift_sim_drives ergolift_rt
                       ergolift_platform_can ergolift_test_heap_counter GTest::gtest_main)
 target_compile_definitions(test_can_protocol PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
 gtest_discover_tests(test_can_protocol DISCOVERY_TIMEOUT 60)

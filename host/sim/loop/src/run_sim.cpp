@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ergolift/codegen/scenario.hpp"
+#include "ergolift/platform/atomic_file.hpp"
 #include "ergolift/sim/simulation.hpp"
 
 namespace ergolift::sim {
@@ -39,24 +40,21 @@ constexpr const char* kUsage =
     "                    [--robot-heights LOW,HIGH] [--human-heights LOW,HIGH]\n"
     "                    [--robot-elbow-margin RAD] [--reference-postures N]\n"
     "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
-    "                    [--drives none|memory] [--log-every N] [--no-plots]\n"
+    "                    [--drives none|memory|udp:LOCAL:PEER [--sensors udp:LOCAL:PEER]]\n"
+    "                    [--record-trace DIR] [--log-every N] [--no-plots]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
     "  kinematically driven person; writes DIR/log.csv, DIR/log.mcap (ROS 2 messages),\n"
-    "  DIR/report.json and PNG plots drawn by gnuplot (default DIR: sim_out). --json prints\n"
+    "  DIR/report.json, DIR/references.yaml (the robot's reference postures, written before\n"
+    "  the run: what `ergolift-rt run --references` reads with --drives udp) and PNG plots\n"
+    "  drawn by gnuplot (default DIR: sim_out). --json prints\n"
     "  the report on stdout. Exit status 1\n"
     "  when the lift fails (robot falls, box drops, QP fails persistently), 2 on bad input\n"
     "  or when the plots cannot be made.\n";
 
 // Writes `text` to `path` through a temporary file in the same folder.
 void write_file(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    if (!o) throw std::runtime_error(tmp.string() + ": cannot write");
-    o << text;
-    if (!o.flush()) throw std::runtime_error(tmp.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
+  std::string error;
+  if (!platform::write_file_atomically(path.string(), text, error)) throw std::runtime_error(error);
 }
 
 }  // namespace
@@ -221,8 +219,12 @@ int run_sim(int argc, char** argv) {
           throw codegen::InputError("--human-weld-timeconst: must be at least 0.002 s (two steps)");
       } else if (a == "--drives") {
         opt.drives = value();
-        if (opt.drives != "none" && opt.drives != "memory")
-          throw codegen::InputError("--drives: '" + opt.drives + "' is neither none nor memory");
+        if (opt.drives != "none" && opt.drives != "memory" && opt.drives.rfind("udp:", 0) != 0)
+          throw codegen::InputError("--drives: '" + opt.drives + "' is none, memory or udp:LOCAL:PEER");
+      } else if (a == "--sensors") {
+        opt.sensors = value();
+      } else if (a == "--record-trace") {
+        opt.trace_dir = value();
       } else if (a == "--robot-elbow-margin") {
         opt.robot_elbow_margin = number(value());
         if (opt.robot_elbow_margin < 0) throw codegen::InputError("--robot-elbow-margin: must not be negative");
@@ -254,6 +256,10 @@ int run_sim(int argc, char** argv) {
       }
     }
     if (opt.scenario.empty()) throw codegen::InputError("--scenario: no scenario file given");
+    if (opt.drives.rfind("udp:", 0) == 0 && opt.sensors.empty())
+      throw codegen::InputError("--drives udp: needs --sensors udp:LOCAL:PEER");
+    std::filesystem::create_directories(out_dir);
+    opt.references_out = (std::filesystem::path(out_dir) / "references.yaml").string();
     if (opt.motion != "lift" && opt.motion != "updown" && !std::filesystem::exists(opt.motion))
       throw codegen::InputError("--motion: '" + opt.motion + "' is neither lift, updown nor a file");
     std::vector<SimSample> log;

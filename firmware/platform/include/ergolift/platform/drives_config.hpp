@@ -64,6 +64,11 @@ struct DrivesConfigResult {
 DrivesConfigResult load_drives_config(const std::string& path);
 DrivesConfigResult parse_drives_config(const std::string& yaml_text, const std::string& path);
 
+// `config` with its joints in the order of `joints` (the controller's driven joints). False
+// and a one-line error naming the file and the joint when a joint has no drive.
+bool order_drives(const DrivesConfig& config, const std::vector<std::string>& joints,
+                  DrivesConfig& ordered, std::string& error);
+
 // The master's fixed-size configuration. False and a one-line error when it does not fit.
 template <std::size_t MaxJoints, std::size_t MaxBuses>
 bool make_master_config(const DrivesConfig& d, can::MasterConfig<MaxJoints, MaxBuses>& out,

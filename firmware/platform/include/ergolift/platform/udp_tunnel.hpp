@@ -13,7 +13,8 @@
 //   20     n    payload
 //
 // Each side binds its own port and sends to the peer's. Malformed datagrams are counted
-// and skipped. Received frames are stamped with the receiver's CLOCK_REALTIME.
+// and skipped. Received frames are stamped with the receiver's CLOCK_REALTIME, or keep the
+// sender's timestamp when both sides run on one simulated clock (lockstep simulation).
 
 #include <cstdint>
 #include <memory>
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "ergolift/platform/transport.hpp"
+#include "ergolift/platform/udp_socket.hpp"
 
 namespace ergolift::platform {
 
@@ -29,6 +31,7 @@ struct UdpTunnelSettings {
   std::uint16_t local_port = 0;  // 0: the OS chooses (see UdpTunnel::local_port)
   std::uint16_t peer_port = 0;
   std::vector<can::pdo::BusKind> channels;
+  bool keep_sender_timestamps = false;
 };
 
 class UdpTunnel final : public Transport {
@@ -37,7 +40,7 @@ class UdpTunnel final : public Transport {
 
   // Setup. nullptr and a one-line `error` when the socket cannot be opened or bound.
   static std::unique_ptr<UdpTunnel> open(const UdpTunnelSettings& settings, std::string& error);
-  ~UdpTunnel() override;
+  ~UdpTunnel() override = default;
   UdpTunnel(const UdpTunnel&) = delete;
   UdpTunnel& operator=(const UdpTunnel&) = delete;
 
@@ -45,10 +48,13 @@ class UdpTunnel final : public Transport {
   can::TransportStatus send(const can::Frame& frame) noexcept override;
   can::TransportStatus receive(can::Frame& frame) noexcept override;
 
-  [[nodiscard]] std::uint16_t local_port() const noexcept { return local_port_; }
-  void set_peer_port(std::uint16_t port) noexcept;
+  [[nodiscard]] std::uint16_t local_port() const noexcept { return socket_->local_port(); }
+  void set_peer_port(std::uint16_t port) noexcept { socket_->set_peer_port(port); }
+  // Waits until a datagram is waiting or `timeout_ms` passed; true when one is waiting.
+  bool wait_readable(int timeout_ms) noexcept { return socket_->wait_readable(timeout_ms); }
   [[nodiscard]] std::uint64_t malformed() const noexcept { return malformed_; }
-  [[nodiscard]] int last_errno() const noexcept { return last_errno_; }
+  [[nodiscard]] std::uint64_t frames_received() const noexcept { return received_; }
+  [[nodiscard]] int last_errno() const noexcept { return socket_->last_errno(); }
 
   // The datagram codec (also used by tests).
   static std::size_t encode(const can::Frame& frame, std::uint8_t* out) noexcept;
@@ -56,13 +62,11 @@ class UdpTunnel final : public Transport {
 
  private:
   UdpTunnel() = default;
-  int fd_ = -1;
+  std::unique_ptr<UdpSocket> socket_;
   std::vector<can::pdo::BusKind> channels_;
-  std::uint32_t peer_address_ = 0;  // network order
-  std::uint16_t peer_port_ = 0;
-  std::uint16_t local_port_ = 0;
+  bool keep_sender_timestamps_ = false;
   std::uint64_t malformed_ = 0;
-  int last_errno_ = 0;
+  std::uint64_t received_ = 0;
 };
 
 }  // namespace ergolift::platform

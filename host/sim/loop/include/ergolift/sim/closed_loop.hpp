@@ -15,9 +15,9 @@
 #include "ergolift/codegen/scenario.hpp"
 #include "ergolift/config/standing_scene.hpp"
 #include "ergolift/platform/drives_config.hpp"
-#include "ergolift/sim/drive_link.hpp"
 #include "ergolift/sim/human_motion.hpp"
 #include "ergolift/sim/measures.hpp"
+#include "ergolift/sim/robot_computer_link.hpp"
 #include "ergolift/sim/robot_references.hpp"
 #include "ergolift/sim/simulation.hpp"
 #include "ergolift/sim/world.hpp"
@@ -179,19 +179,37 @@ struct ClosedLoop {
     if (controller->configure(params) != control::ControllerStatus::ok)
       throw std::runtime_error(opt.scenario + ": the controller rejected the parameters");
 
-    // The robot's joints: read from and commanded to the world directly, or through the CAN
-    // stack (drive_link.hpp) with the scenario's drives section.
-    std::unique_ptr<DriveLink> link;
+    if (!opt.references_out.empty()) {
+      std::string error;
+      const std::vector<std::string> names(Robot::joint_names.begin(), Robot::joint_names.end());
+      if (!platform::write_file_atomically(opt.references_out, rt::format_robot_references(names, postures), error))
+        throw std::runtime_error(error);
+    }
+
+    // The robot's joints: read from and commanded to the world directly, or through the
+    // robot computer's CAN stack (robot_computer_link.hpp) with the scenario's drives section.
+    std::unique_ptr<RobotComputerLink<S>> link;
     const std::int64_t period_ns = std::llround(dt * 1e9);
     std::int64_t can_time0_ns = 0;
-    if (opt.drives == "memory") {
+    if (opt.drives != "none") {
+      if (opt.drives != "memory" && opt.drives.rfind("udp:", 0) != 0)
+        throw codegen::InputError("--drives: '" + opt.drives + "' is none, memory or udp:LOCAL:PEER");
+      if (opt.drives != "memory" && opt.advancement_gain >= 0.0)
+        throw codegen::InputError("--advancement-gain: ergolift-rt runs with the scenario's gain; "
+                                  "change it in the scenario for --drives udp");
       const platform::DrivesConfigResult drives = platform::load_drives_config(opt.scenario);
       if (!drives.ok) throw codegen::InputError(drives.error);
-      link = std::make_unique<DriveLink>(
-          drives.config, std::vector<std::string>(Robot::joint_names.begin(), Robot::joint_names.end()));
-      link->enable(init.s_robot, can_time0_ns, period_ns);
-    } else if (opt.drives != "none") {
-      throw codegen::InputError("--drives: '" + opt.drives + "' is neither none nor memory");
+      RobotComputerLinkOptions lo;
+      lo.drives = opt.drives;
+      lo.sensors = opt.sensors;
+      lo.trace_dir = opt.trace_dir;
+      lo.references_joints.assign(Robot::joint_names.begin(), Robot::joint_names.end());
+      lo.references = postures;
+      lo.timeout_ms = opt.robot_computer_timeout_ms;
+      lo.startup_timeout_ms = opt.robot_computer_startup_ms;
+      link = std::make_unique<RobotComputerLink<S>>(lo, drives.config, params);
+    } else if (!opt.trace_dir.empty()) {
+      throw codegen::InputError("--record-trace: a trace records the robot computer's CAN traffic: use --drives memory");
     }
 
     auto in = std::make_unique<control::ControllerInputs<S>>();
@@ -209,12 +227,6 @@ struct ClosedLoop {
       Eigen::Matrix3d R;
       Eigen::VectorXd s, nu;
       world.robot_state(p, R, s, nu);
-      if (link) {  // joint positions and velocities as the drives report them
-        for (int j = 0; j < Robot::n_joints; ++j) {
-          s(j) = link->position(static_cast<std::size_t>(j));
-          nu(6 + j) = link->velocity(static_cast<std::size_t>(j));
-        }
-      }
       in->q_robot.p_IB = p;
       in->q_robot.R_IB = R;
       in->q_robot.s = s;
@@ -314,18 +326,20 @@ struct ClosedLoop {
         world.set_human_hands(X_hands);
       }
 
-      const std::int64_t now_ns = can_time0_ns + k * period_ns;
-      if (link) link->receive(now_ns);
       fill_inputs(t);
       for (int i = 0; i < w_feet.size(); ++i)
         in->shoe_wrenches(i) =
             w_feet(i) + gauss(rng) * ((i % 6) < 3 ? opt.shoe_force_noise : opt.shoe_moment_noise);
       in->human_momentum_rate = (L_next - L_prev) / (2 * h_fd);
 
-      if (k == 0 && controller->activate(*in, 0.0) != control::ControllerStatus::ok)
+      // The robot computer's drives are enabled with the world held at its start.
+      if (k == 0 && link) link->enable(*in, can_time0_ns, period_ns);
+      const std::int64_t now_ns = can_time0_ns + k * period_ns;
+      if (k == 0 && !link && controller->activate(*in, 0.0) != control::ControllerStatus::ok)
         throw std::runtime_error("the controller refused to activate on the initial scene");
       const auto c0 = std::chrono::steady_clock::now();
-      const control::TickStatus status = controller->tick(*in, *out);
+      const control::TickStatus status =
+          link ? link->cycle(now_ns, period_ns, *in, *out) : controller->tick(*in, *out);
       tick_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
       if (status == control::TickStatus::invalid_input || status == control::TickStatus::not_active) {
         rep.failed = true;
@@ -341,12 +355,6 @@ struct ClosedLoop {
         rep.torque_ratio_max = std::max(rep.torque_ratio_max, ratio);
       }
       if (link) {
-        Eigen::Vector3d p_w;
-        Eigen::Matrix3d R_w;
-        Eigen::VectorXd s_w, nu_w;
-        world.robot_state(p_w, R_w, s_w, nu_w);
-        link->send(tau, now_ns);
-        link->drives(s_w, nu_w.tail(Robot::n_joints), now_ns + period_ns / 10);
         Eigen::VectorXd applied(tau.size());
         for (int j = 0; j < tau.size(); ++j) applied(j) = link->applied_torque(static_cast<std::size_t>(j));
         world.set_robot_torques(applied);
@@ -454,6 +462,7 @@ struct ClosedLoop {
       }
       if (rep.failed) break;
     }
+    if (link) link->finish(can_time0_ns + rep.ticks * period_ns);
     const double n = std::max(1, rep.ticks);
     for (int a = 0; a < 3; ++a) rep.position_error[a].rms = std::sqrt(sum_e2[a] / n);
     rep.orientation_error.rms = std::sqrt(sum_o2 / n);

@@ -56,9 +56,20 @@ struct SimOptions {
   // initial orientations (the wrists keep the box level), or follow the hand frames fully.
   bool keep_hand_orientation = true;
   // The robot's joints: "none" reads and commands them in the world directly; "memory" goes
-  // through the robot computer's CAN stack and simulated CiA 402 drives on an in-memory bus
-  // (the scenario's drives section; one cycle of feedback delay and the drives' quantisation).
+  // through the robot computer's CAN stack (firmware/rt: the drives' master and the
+  // controller) and simulated CiA 402 drives on an in-memory bus (the scenario's drives
+  // section; one cycle of feedback delay and the drives' quantisation); "udp:LOCAL:PEER"
+  // does the same with `ergolift-rt run` in another process, the drives' frames over the
+  // UDP tunnel and the other sensors over `sensors` (robot_computer_link.hpp).
   std::string drives = "none";
+  std::string sensors;              // udp:LOCAL:PEER, with drives udp
+  int robot_computer_timeout_ms = 10000;  // udp: longest wait for the robot computer's answer
+  int robot_computer_startup_ms = 60000;  // udp: longest wait for it to start answering
+  // With drives memory: record a hardware-in-loop trace (firmware/rt trace.hpp) here.
+  std::string trace_dir;
+  // Where to write the robot's reference postures the run uses (a references file that
+  // `ergolift-rt run --references` reads), before the run starts; empty: nowhere.
+  std::string references_out;
   int log_every = 10;               // ticks between log rows
   // The simulated grasp compression and CoP margin count from this time on: MuJoCo's soft
   // welds start with no residual and no force and build it within about two of their time

@@ -1,0 +1,336 @@
+// ergolift-rt run: the robot computer's loop — the drives' master and the controller — on
+//   --can udp:LOCAL:PEER   the UDP tunnel to `ergolift sim --drives udp:…`, in lockstep with
+//                          the simulator's clock; the other sensors over --sensors udp:LOCAL:PEER;
+//   --can replay:DIR       a hardware-in-loop trace (trace.hpp): the drives' frames and the
+//                          sensors fed back cycle by cycle, the command frames compared with
+//                          the recorded ones.
+// --record FILE writes every frame the loop sent and received as a candump log.
+#include "run.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include ERGOLIFT_RT_CONTROLLER_HEADER  // first: the controller is compiled once, in its library
+#include "ergolift/config/controller_config.hpp"
+#include "ergolift/config/references.hpp"
+#include "ergolift/platform/candump_log.hpp"
+#include "ergolift/platform/udp_socket.hpp"
+#include "ergolift/platform/udp_tunnel.hpp"
+#include "ergolift/rt/robot_computer.hpp"
+#include "ergolift/rt/trace.hpp"
+
+namespace ergolift::rt {
+namespace {
+
+using S = ERGOLIFT_RT_SCENARIO_TYPE;
+using Computer = RobotComputer<S>;
+
+struct Options {
+  std::string scenario = ERGOLIFT_DEFAULT_SCENARIO;
+  std::string references;
+  std::string can;      // udp:LOCAL:PEER | replay:DIR
+  std::string sensors;  // udp:LOCAL:PEER
+  std::string record;
+  int torque_tolerance = 2;
+  int timeout_ms = 10000;
+};
+
+constexpr const char* kUsage =
+    "usage: ergolift-rt run --can udp:LOCAL:PEER --sensors udp:LOCAL:PEER --references FILE\n"
+    "                       [--scenario FILE] [--record FILE] [--timeout-ms N]\n"
+    "       ergolift-rt run --can replay:DIR [--scenario FILE] [--record FILE] [--torque-tolerance N]\n";
+
+bool parse_int(const char* text, int& v, int min) {
+  if (text == nullptr) return false;
+  char* end = nullptr;
+  const long x = std::strtol(text, &end, 10);
+  if (*text == '\0' || *end != '\0' || x < min || x > 1000000000) return false;
+  v = static_cast<int>(x);
+  return true;
+}
+
+bool parse(int argc, char** argv, Options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    auto text = [&](std::string& field) {
+      if (v == nullptr) return false;
+      field = v;
+      ++i;
+      return true;
+    };
+    bool ok = true;
+    if (a == "--scenario") ok = text(o.scenario);
+    else if (a == "--references") ok = text(o.references);
+    else if (a == "--can") ok = text(o.can);
+    else if (a == "--sensors") ok = text(o.sensors);
+    else if (a == "--record") ok = text(o.record);
+    else if (a == "--torque-tolerance") ok = parse_int(v, o.torque_tolerance, 0) && ++i;
+    else if (a == "--timeout-ms") ok = parse_int(v, o.timeout_ms, 1) && ++i;
+    else {
+      std::cerr << "ergolift-rt run: unknown option '" << a << "'\n" << kUsage;
+      return false;
+    }
+    if (!ok) {
+      std::cerr << "ergolift-rt run: " << a << ": missing or invalid value '" << (v ? v : "") << "'\n";
+      return false;
+    }
+  }
+  if (o.can.empty()) {
+    std::cerr << "ergolift-rt run: --can is required\n" << kUsage;
+    return false;
+  }
+  return true;
+}
+
+// "udp:LOCAL:PEER" -> ports.
+bool parse_udp(const std::string& option, const std::string& text, std::uint16_t& local, std::uint16_t& peer) {
+  const auto colon = text.find(':', 4);
+  int l = 0, p = 0;
+  if (text.rfind("udp:", 0) != 0 || colon == std::string::npos ||
+      !parse_int(text.substr(4, colon - 4).c_str(), l, 1) || !parse_int(text.substr(colon + 1).c_str(), p, 1) ||
+      l > 65535 || p > 65535) {
+    std::cerr << "ergolift-rt run: " << option << ": '" << text << "' is not udp:LOCAL_PORT:PEER_PORT\n";
+    return false;
+  }
+  local = static_cast<std::uint16_t>(l);
+  peer = static_cast<std::uint16_t>(p);
+  return true;
+}
+
+// The scenario's drives and controller parameters with the given reference postures.
+bool configure(const Options& o, const std::string& references, Computer& computer,
+               platform::DrivesConfig& drives) {
+  try {
+    const codegen::Scenario scenario = codegen::load_scenario(o.scenario);
+    std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
+    std::vector<Eigen::VectorXd> postures;
+    for (const auto& p : config::read_references(references, names)) postures.push_back(p.robot_joints);
+    const platform::DrivesConfigResult d = platform::load_drives_config(o.scenario);
+    if (!d.ok) {
+      std::cerr << "error: " << d.error << "\n";
+      return false;
+    }
+    drives = d.config;
+    std::string error;
+    if (!computer.configure(drives, config::controller_parameters<S>(scenario, postures), error)) {
+      std::cerr << "error: " << error << "\n";
+      return false;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
+// The master's events of the last cycle on stderr, one line each (NMT state changes of the
+// enable sequence left out); the first `limit` of a run, the rest counted.
+struct EventLog {
+  long shown = 0, more = 0;
+  void drain(Computer& computer, std::uint64_t cycle, long limit = 50) {
+    can::Event e;
+    while (computer.drives().master().events().pop(e)) {
+      if (e.kind == can::EventKind::nmt_state) continue;
+      if (shown < limit) {
+        std::cerr << "event: cycle " << cycle << ": " << computer.drives().describe(e) << "\n";
+        ++shown;
+      } else {
+        ++more;
+      }
+    }
+  }
+  void finish() const {
+    if (more > 0) std::cerr << "event: " << more << " more events\n";
+  }
+};
+
+std::vector<std::string> sensor_names() {
+  control::ControllerInputs<S> in;
+  return value_names([&](auto f) { visit_sensors<S>(in, f); });
+}
+
+bool write_record(const std::string& path, const platform::CandumpLog& log) {
+  if (path.empty()) return true;
+  std::string error;
+  if (!platform::write_candump(path, log, error)) {
+    std::cerr << "error: " << error << "\n";
+    return false;
+  }
+  return true;
+}
+
+int run_replay(const Options& o, const std::string& dir) {
+  platform::CandumpLog bus, feedback, expected;
+  std::vector<CycleRow> rows;
+  std::string error;
+  if (!platform::read_candump(dir + "/can.log", bus, error) ||
+      !read_cycles(dir + "/cycles.csv", sensor_names(), rows, error)) {
+    std::cerr << "error: " << error << "\n";
+    return 1;
+  }
+  auto computer = std::make_unique<Computer>();
+  platform::DrivesConfig drives;
+  if (!configure(o, dir + "/references.yaml", *computer, drives)) return 1;
+  split_trace(bus, feedback, expected);
+  const std::int64_t t0 = feedback.frames.empty() ? 0 : feedback.frames.front().timestamp_ns;
+  platform::ReplayTransport replay(std::move(feedback), expected.frames.size() + 1024);
+  auto sensors = std::make_unique<control::ControllerInputs<S>>();
+  int run_cycles = 0, failed_ticks = 0, fault_cycles = 0;
+  EventLog events;
+  for (const CycleRow& row : rows) {
+    unpack([&](auto f) { visit_sensors<S>(*sensors, f); }, row.values.data());
+    replay.advance_to(row.now_ns - t0);
+    const CycleResult r = computer->cycle(row.phase, row.now_ns, *sensors, replay);
+    if (row.phase == Phase::run) {
+      ++run_cycles;
+      failed_ticks += r.tick != control::TickStatus::ok;
+    }
+    fault_cycles += r.drives_in_fault > 0;
+    events.drain(*computer, row.cycle);
+  }
+  events.finish();
+  if (!write_record(o.record, replay.sent())) return 1;
+  const CommandComparison c = compare_commands(expected, replay.sent(), o.torque_tolerance);
+  std::cout << "ergolift-rt run: replayed " << dir << ": " << rows.size() << " cycles (" << run_cycles
+            << " controller ticks, " << failed_ticks << " failed; " << fault_cycles
+            << " with a drive in fault), " << c.compared << " of " << c.expected
+            << " command frames match (largest target-torque difference " << c.torque_difference_max
+            << " counts, tolerance " << o.torque_tolerance << ")\n";
+  if (!c.match) {
+    std::cerr << "error: " << dir << "/can.log: " << c.first_mismatch << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int run_udp(const Options& o) {
+  std::uint16_t can_local = 0, can_peer = 0, sensors_local = 0, sensors_peer = 0;
+  if (!parse_udp("--can", o.can, can_local, can_peer)) return 2;
+  if (o.sensors.empty() || !parse_udp("--sensors", o.sensors, sensors_local, sensors_peer)) {
+    if (o.sensors.empty()) std::cerr << "ergolift-rt run: --can udp needs --sensors udp:LOCAL:PEER\n";
+    return 2;
+  }
+  if (o.references.empty()) {
+    std::cerr << "ergolift-rt run: --can udp needs --references FILE\n";
+    return 2;
+  }
+  auto computer = std::make_unique<Computer>();
+  platform::DrivesConfig drives;
+  if (!configure(o, o.references, *computer, drives)) return 1;
+  platform::UdpTunnelSettings ts;
+  ts.local_port = can_local;
+  ts.peer_port = can_peer;
+  ts.keep_sender_timestamps = true;  // lockstep: the simulator's clock
+  std::vector<std::string> interfaces;
+  for (const auto& b : drives.buses) {
+    ts.channels.push_back(b.kind);
+    interfaces.push_back(b.interface);
+  }
+  std::string error;
+  auto tunnel = platform::UdpTunnel::open(ts, error);
+  auto link = tunnel ? platform::UdpSocket::open("127.0.0.1", sensors_local, sensors_peer, error) : nullptr;
+  if (!tunnel || !link) {
+    std::cerr << "error: " << error << "\n";
+    return 1;
+  }
+  std::unique_ptr<platform::RecordingTransport> recording;
+  if (!o.record.empty()) recording = std::make_unique<platform::RecordingTransport>(*tunnel, interfaces);
+  platform::Transport& t = recording ? static_cast<platform::Transport&>(*recording) : *tunnel;
+
+  constexpr int kSensors = kSensorValues<S>, kReport = kReportValues<S>;
+  std::vector<std::uint8_t> datagram(kMaxMessageBytes<S> + 1);
+  std::vector<double> values(static_cast<std::size_t>(std::max(kSensors, kReport)));
+  auto sensors = std::make_unique<control::ControllerInputs<S>>();
+  auto report = std::make_unique<Report<S>>();
+  long cycles = 0, run_cycles = 0, failed_ticks = 0, fault_cycles = 0;
+  EventLog events;
+  for (;;) {
+    if (!link->wait_readable(o.timeout_ms)) {
+      std::cerr << "error: --sensors " << o.sensors << ": no message from the simulator in " << o.timeout_ms << " ms\n";
+      return 1;
+    }
+    std::size_t size = 0;
+    MessageHeader h;
+    if (link->receive(datagram.data(), datagram.size(), size) != platform::UdpSocket::Result::ok) continue;
+    if (size > datagram.size() || !decode_message(datagram.data(), size, h, values.data(), kSensors) ||
+        h.kind != MessageKind::sensors) {
+      std::cerr << "warning: --sensors: a datagram of " << size << " bytes is not a sensor message; ignored\n";
+      continue;
+    }
+    if (h.phase == Phase::stop) break;
+    if (h.n_values == 0 && h.phase == Phase::hold) {  // the simulator's hello: answer, run nothing
+      MessageHeader out = h;
+      out.kind = MessageKind::report;
+      out.flags = 0;
+      out.can_frames = 0;
+      const std::size_t n = encode_message(out, values.data(), datagram.data());
+      link->send(datagram.data(), n);
+      continue;
+    }
+    if (h.n_values != static_cast<std::uint32_t>(kSensors)) {
+      std::cerr << "error: --sensors: a sensor message with " << h.n_values << " values, this loop (scenario "
+                << S::name << ") expects " << kSensors << "\n";
+      return 1;
+    }
+    unpack([&](auto f) { visit_sensors<S>(*sensors, f); }, values.data());
+    // The drives' answers to the last SYNC, which the simulator sent before this message.
+    std::uint32_t taken = static_cast<std::uint32_t>(computer->drives().take(t));
+    while (taken < h.can_frames) {
+      if (!tunnel->wait_readable(o.timeout_ms)) {
+        std::cerr << "error: --can " << o.can << ": " << h.can_frames - taken << " of the simulator's "
+                  << h.can_frames << " frames of cycle " << h.cycle << " did not arrive in " << o.timeout_ms << " ms\n";
+        return 1;
+      }
+      taken += static_cast<std::uint32_t>(computer->drives().take(t));
+    }
+    const CycleResult r = computer->step(h.phase, h.now_ns, *sensors, t);
+    events.drain(*computer, h.cycle);
+    fault_cycles += r.drives_in_fault > 0;
+    ++cycles;
+    if (h.phase == Phase::run) {
+      ++run_cycles;
+      failed_ticks += r.tick != control::TickStatus::ok;
+    }
+    report->from_outputs(computer->outputs());
+    if (h.phase == Phase::run) report->tick_status = static_cast<double>(r.tick);
+    report->drive_conditions = r.drive_conditions;
+    report->drives_in_fault = r.drives_in_fault;
+    pack([&](auto f) { visit_report<S>(static_cast<const Report<S>&>(*report), f); }, values.data());
+    MessageHeader out = h;
+    out.kind = MessageKind::report;
+    out.flags = r.ready ? kReady : 0;
+    out.can_frames = static_cast<std::uint32_t>(r.frames_sent);
+    out.n_values = kReport;
+    const std::size_t n = encode_message(out, values.data(), datagram.data());
+    if (link->send(datagram.data(), n) != platform::UdpSocket::Result::ok) {
+      std::cerr << "error: --sensors " << o.sensors << ": cannot send the report: errno " << link->last_errno() << "\n";
+      return 1;
+    }
+  }
+  events.finish();
+  if (recording && !write_record(o.record, recording->log())) return 1;
+  std::cout << "ergolift-rt run: " << cycles << " cycles over " << o.can << " (" << run_cycles
+            << " controller ticks, " << failed_ticks << " failed; " << fault_cycles
+            << " with a drive in fault), " << tunnel->malformed()
+            << " malformed datagrams, " << computer->drives().master().bus(0).unknown_ids
+            << " unknown identifiers on bus 0\n";
+  return 0;
+}
+
+}  // namespace
+
+int run_loop(int argc, char** argv) {
+  Options o;
+  if (!parse(argc, argv, o)) return 2;
+  if (o.can.rfind("replay:", 0) == 0) return run_replay(o, o.can.substr(7));
+  if (o.can.rfind("udp:", 0) == 0) return run_udp(o);
+  std::cerr << "ergolift-rt run: --can: '" << o.can << "' is neither udp:LOCAL:PEER nor replay:DIR\n";
+  return 2;
+}
+
+}  // namespace ergolift::rt

@@ -1,0 +1,18 @@
+# Hardware-in-loop: the robot computer's loop (ergolift-rt) replayed on CAN traces recorded
+# from simulated lifts (traces/, README.md), the cycle messages between the simulator and
+# the robot computer, and the whole lift across processes over the UDP tunnel.
+add_executable(hil_test hil_replay_test.cpp cycle_messages_test.cpp robot_computer_test.cpp)
+target_link_libraries(hil_test PRIVATE ergolift_rt ergolift_controller_paper ergolift_config
+                      ergolift_codegen_lib ergolift_test_heap_counter GTest::gtest_main)
+target_compile_definitions(hil_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
+  ERGOLIFT_RT_BIN="$<TARGET_FILE:ergolift-rt>"
+  ERGOLIFT_HIL_TRACES="${CMAKE_CURRENT_SOURCE_DIR}/traces")
+add_dependencies(hil_test ergolift-rt)
+gtest_discover_tests(hil_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+add_executable(hil_cross_process_test cross_process_test.cpp)
+target_link_libraries(hil_cross_process_test PRIVATE ergolift_sim_loop GTest::gtest_main)
+target_compile_definitions(hil_cross_process_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
+  ERGOLIFT_RT_BIN="$<TARGET_FILE:ergolift-rt>")
+add_dependencies(hil_cross_process_test ergolift-rt)
+gtest_discover_tests(hil_cross_process_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
