@@ -1,6 +1,6 @@
 // ergolift-rt: the real-time loop on the robot computer.
 //   ergolift-rt bench [--scenario FILE] [--references FILE] [--ticks N] [--json]
-//   ergolift-rt run --can udp:LOCAL:PEER|replay:DIR ...   (run.cpp)
+//   ergolift-rt [run] --can udp:LOCAL:PEER|replay:DIR ...   (run.cpp)
 #include <cstring>
 #include <iostream>
 
@@ -10,6 +10,8 @@
 int main(int argc, char** argv) {
   if (argc >= 2 && std::strcmp(argv[1], "bench") == 0) return ergolift::rt::run_bench(argc - 1, argv + 1);
   if (argc >= 2 && std::strcmp(argv[1], "run") == 0) return ergolift::rt::run_loop(argc - 1, argv + 1);
+  // `run` is the default command: ergolift-rt --can replay:DIR ...
+  if (argc >= 2 && std::strncmp(argv[1], "--", 2) == 0) return ergolift::rt::run_loop(argc, argv);
   std::cerr << "usage: ergolift-rt bench [--scenario FILE] [--references FILE] [--ticks N] [--json]\n"
                "       ergolift-rt run --can udp:LOCAL:PEER --sensors udp:LOCAL:PEER --references FILE [...]\n"
                "       ergolift-rt run --can replay:DIR [...]\n";

@@ -87,19 +87,10 @@ bool parse(int argc, char** argv, Options& o) {
   return true;
 }
 
-// "udp:LOCAL:PEER" -> ports.
 bool parse_udp(const std::string& option, const std::string& text, std::uint16_t& local, std::uint16_t& peer) {
-  const auto colon = text.find(':', 4);
-  int l = 0, p = 0;
-  if (text.rfind("udp:", 0) != 0 || colon == std::string::npos ||
-      !parse_int(text.substr(4, colon - 4).c_str(), l, 1) || !parse_int(text.substr(colon + 1).c_str(), p, 1) ||
-      l > 65535 || p > 65535) {
-    std::cerr << "ergolift-rt run: " << option << ": '" << text << "' is not udp:LOCAL_PORT:PEER_PORT\n";
-    return false;
-  }
-  local = static_cast<std::uint16_t>(l);
-  peer = static_cast<std::uint16_t>(p);
-  return true;
+  if (platform::parse_udp_ports(text, local, peer)) return true;
+  std::cerr << "ergolift-rt run: " << option << ": '" << text << "' is not udp:LOCAL_PORT:PEER_PORT\n";
+  return false;
 }
 
 // The scenario's drives and controller parameters with the given reference postures.

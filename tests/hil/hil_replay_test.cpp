@@ -224,6 +224,9 @@ TEST(HilReplay, MalformedTraceFilesGiveOneLineErrorsWithTheFileAndTheLine) {
 TEST(HilReplay, BadOptionsAreUsageErrors) {
   const fs::path d = temp_dir("options");
   EXPECT_EQ(run_rt("--can tcp:1:2", d).status, 2);
+  // `run` is the default command.
+  const std::string no_run = std::string(ERGOLIFT_RT_BIN) + " --can replay:" + kLiftStart + " > /dev/null 2>&1";
+  EXPECT_EQ(std::system(no_run.c_str()), 0);
   EXPECT_EQ(run_rt("--can udp:47001", d).status, 2);
   const RtRun r = run_rt("--can udp:47001:47002 --sensors udp:47003:47004", d);
   EXPECT_EQ(r.status, 2);

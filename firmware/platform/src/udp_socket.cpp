@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <netinet/in.h>
 #include <poll.h>
@@ -9,6 +10,22 @@
 #include <unistd.h>
 
 namespace ergolift::platform {
+
+bool parse_udp_ports(const std::string& text, std::uint16_t& local, std::uint16_t& peer) {
+  auto port = [](const std::string& p) {
+    char* end = nullptr;
+    const long v = std::strtol(p.c_str(), &end, 10);
+    return !p.empty() && p[0] != '-' && p[0] != '+' && *end == '\0' && v > 0 && v < 65536 ? static_cast<int>(v) : -1;
+  };
+  if (text.rfind("udp:", 0) != 0) return false;
+  const auto colon = text.find(':', 4);
+  if (colon == std::string::npos) return false;
+  const int l = port(text.substr(4, colon - 4)), p = port(text.substr(colon + 1));
+  if (l < 0 || p < 0) return false;
+  local = static_cast<std::uint16_t>(l);
+  peer = static_cast<std::uint16_t>(p);
+  return true;
+}
 
 std::unique_ptr<UdpSocket> UdpSocket::open(const std::string& address, std::uint16_t local_port,
                                            std::uint16_t peer_port, std::string& error) {

@@ -280,3 +280,17 @@ TEST(SocketCan, OpenFailsWithTheInterfaceNamedWhenUnavailable) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(UdpPorts, ParsesTheCommandLinesFormAndRejectsTheRest) {
+  std::uint16_t local = 0, peer = 0;
+  EXPECT_TRUE(ergolift::platform::parse_udp_ports("udp:47001:47002", local, peer));
+  EXPECT_EQ(local, 47001);
+  EXPECT_EQ(peer, 47002);
+  for (const char* bad : {"udp:47001", "udp::47002", "udp:0:1", "udp:1:65536", "udp:-1:2", "udp:1:2x",
+                          "tcp:1:2", "udp:1:+2", ""})
+    EXPECT_FALSE(ergolift::platform::parse_udp_ports(bad, local, peer)) << bad;
+}
+
+}  // namespace

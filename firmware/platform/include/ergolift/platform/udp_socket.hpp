@@ -10,6 +10,10 @@
 
 namespace ergolift::platform {
 
+// "udp:LOCAL_PORT:PEER_PORT" (the command lines' form) -> the two ports; false when the
+// text is not of that form or a port is not 1 to 65535.
+bool parse_udp_ports(const std::string& text, std::uint16_t& local, std::uint16_t& peer);
+
 class UdpSocket {
  public:
   // nullptr and a one-line `error` when the address is not IPv4 or the port cannot be bound.

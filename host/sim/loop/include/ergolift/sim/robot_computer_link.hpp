@@ -160,18 +160,8 @@ class RobotComputerLink {
 
   static void parse_udp(const std::string& option, const std::string& text, std::uint16_t& local,
                         std::uint16_t& peer) {
-    const auto colon = text.find(':', 4);
-    auto port = [](const std::string& p) {
-      char* end = nullptr;
-      const long v = std::strtol(p.c_str(), &end, 10);
-      return !p.empty() && *end == '\0' && v > 0 && v < 65536 ? static_cast<int>(v) : -1;
-    };
-    const int l = colon == std::string::npos ? -1 : port(text.substr(4, colon - 4));
-    const int p = colon == std::string::npos ? -1 : port(text.substr(colon + 1));
-    if (text.rfind("udp:", 0) != 0 || l < 0 || p < 0)
+    if (!platform::parse_udp_ports(text, local, peer))
       throw std::invalid_argument(option + ": '" + text + "' is not udp:LOCAL_PORT:PEER_PORT");
-    local = static_cast<std::uint16_t>(l);
-    peer = static_cast<std::uint16_t>(p);
   }
 
   void set_time(std::int64_t now_ns) {
