@@ -19,7 +19,8 @@ inline void expect_paper_figures(const sim::SimReport& r, double compression_tol
   EXPECT_EQ(r.qp_failed_ticks, 0);
   // Following: ψ runs through every reference posture, and the robot's reference hands rise
   // with the person's, within a centimetre and a tenth of a second.
-  EXPECT_EQ(r.psi_min, 0.0);
+  EXPECT_GE(r.psi_min, 0.0);
+  EXPECT_LT(r.psi_min, 1e-9);  // from the first posture (rounding may nudge it at the start)
   EXPECT_GT(r.psi_max, 1.0);
   EXPECT_LT(r.follow_error_max, 0.01);
   EXPECT_LT(r.follow_lag_ms, 100.0);

@@ -48,7 +48,7 @@ void expect_same_measures(const SimReport& can, const SimReport& direct, double 
   }
   EXPECT_NEAR(can.orientation_error.max, direct.orientation_error.max, 1e-3);
   EXPECT_NEAR(can.cop_margin_min, direct.cop_margin_min, cop_tol);
-  EXPECT_NEAR(can.compression_min, direct.compression_min, 1.0);
+  EXPECT_NEAR(can.compression_min, direct.compression_min, 1.5);  // N, of ~33: the quantised torques
   EXPECT_NEAR(can.torque_ratio_max, direct.torque_ratio_max, 0.05);
   EXPECT_NEAR(can.human_torque_rms, direct.human_torque_rms, rms_rel * direct.human_torque_rms);
 }

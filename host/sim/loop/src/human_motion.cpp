@@ -22,38 +22,48 @@ HumanPose blend(const HumanPose& a, const HumanPose& b, double w) {
   return p;
 }
 
-WaypointMotion::WaypointMotion(std::vector<Waypoint> waypoints) : waypoints_(std::move(waypoints)) {
-  if (waypoints_.empty()) throw std::invalid_argument("motion: no waypoints");
-  for (std::size_t i = 1; i < waypoints_.size(); ++i)
-    if (!(waypoints_[i].time > waypoints_[i - 1].time))
-      throw std::invalid_argument("motion: waypoint times must increase");
+PathMotion::PathMotion(std::vector<HumanPose> nodes, std::vector<Stop> stops)
+    : nodes_(std::move(nodes)), stops_(std::move(stops)) {
+  if (nodes_.empty() || stops_.empty()) throw std::invalid_argument("motion: no nodes or no stops");
+  for (std::size_t i = 1; i < stops_.size(); ++i)
+    if (!(stops_[i].time > stops_[i - 1].time)) throw std::invalid_argument("motion: stop times must increase");
 }
 
-HumanPose WaypointMotion::at(double t) const {
-  if (t <= waypoints_.front().time) return waypoints_.front().pose;
-  for (std::size_t i = 1; i < waypoints_.size(); ++i)
-    if (t < waypoints_[i].time) {
-      const auto& a = waypoints_[i - 1];
-      const auto& b = waypoints_[i];
-      return blend(a.pose, b.pose, minimum_jerk((t - a.time) / (b.time - a.time)));
+HumanPose PathMotion::on_path(double w) const {
+  if (nodes_.size() == 1) return nodes_.front();
+  const double x = std::clamp(w, 0.0, 1.0) * static_cast<double>(nodes_.size() - 1);
+  const std::size_t k = std::min(static_cast<std::size_t>(x), nodes_.size() - 2);
+  const double f = x - static_cast<double>(k);
+  if (f == 0.0) return nodes_[k];  // exactly (a blend's rotation round trip is not)
+  if (f == 1.0) return nodes_[k + 1];
+  return blend(nodes_[k], nodes_[k + 1], f);
+}
+
+HumanPose PathMotion::at(double t) const {
+  if (t <= stops_.front().time) return on_path(stops_.front().w);
+  for (std::size_t i = 1; i < stops_.size(); ++i)
+    if (t < stops_[i].time) {
+      const auto& a = stops_[i - 1];
+      const auto& b = stops_[i];
+      return on_path(a.w + (b.w - a.w) * minimum_jerk((t - a.time) / (b.time - a.time)));
     }
-  return waypoints_.back().pose;
+  return on_path(stops_.back().w);
 }
 
-WaypointMotion WaypointMotion::lift(const HumanPose& low, const HumanPose& high) {
-  return WaypointMotion({{0.0, low}, {1.0, low}, {4.0, high}, {6.0, high}});
+PathMotion PathMotion::lift(std::vector<HumanPose> nodes) {
+  return PathMotion(std::move(nodes), {{0.0, 0.0}, {1.0, 0.0}, {4.0, 1.0}, {6.0, 1.0}});
 }
 
-WaypointMotion WaypointMotion::up_and_down(const HumanPose& low, const HumanPose& high, int cycles) {
-  std::vector<Waypoint> w{{0.0, low}, {1.0, low}};
+PathMotion PathMotion::up_and_down(std::vector<HumanPose> nodes, int cycles) {
+  std::vector<Stop> s{{0.0, 0.0}, {1.0, 0.0}};
   double t = 1.0;
   for (int c = 0; c < cycles; ++c) {
-    w.push_back({t += 3.0, high});
-    w.push_back({t += 1.0, high});
-    w.push_back({t += 3.0, low});
-    w.push_back({t += 1.0, low});
+    s.push_back({t += 3.0, 1.0});
+    s.push_back({t += 1.0, 1.0});
+    s.push_back({t += 3.0, 0.0});
+    s.push_back({t += 1.0, 0.0});
   }
-  return WaypointMotion(std::move(w));
+  return PathMotion(std::move(nodes), std::move(s));
 }
 
 RecordedMotion::RecordedMotion(const std::string& path, const std::vector<std::string>& joints,

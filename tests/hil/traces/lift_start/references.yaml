@@ -28,14 +28,14 @@ postures:
       joints:
         torso_roll: 0
         torso_yaw: 0
-        l_shoulder_pitch: -0.064878257172686624
-        l_shoulder_roll: 0.0029621120369908234
-        l_shoulder_yaw: 0.0055204807085976809
-        l_elbow: 0.93475740355970838
-        r_shoulder_pitch: -0.064878257172686624
-        r_shoulder_roll: 0.0029621120369908234
-        r_shoulder_yaw: 0.0055204807085976809
-        r_elbow: 0.93475740355970838
+        l_shoulder_pitch: -0.14932519349102366
+        l_shoulder_roll: 0.0015529220197104258
+        l_shoulder_yaw: 0.0033558531803390035
+        l_elbow: 0.82331271697770525
+        r_shoulder_pitch: -0.14932519349102366
+        r_shoulder_roll: 0.0015529220197104258
+        r_shoulder_yaw: 0.0033558531803390035
+        r_elbow: 0.82331271697770525
         l_hip_pitch: 0
         l_hip_roll: 0
         l_hip_yaw: 0
@@ -52,14 +52,14 @@ postures:
       joints:
         torso_roll: 0
         torso_yaw: 0
-        l_shoulder_pitch: 0.02652672559165186
-        l_shoulder_roll: 0.0060743595577551664
-        l_shoulder_yaw: 0.0081318426752120601
-        l_elbow: 1.2141897466649945
-        r_shoulder_pitch: 0.026526725591651704
-        r_shoulder_roll: 0.0060743595577552887
-        r_shoulder_yaw: 0.0081318426752119907
-        r_elbow: 1.2141897466649938
+        l_shoulder_pitch: -0.090999640964739448
+        l_shoulder_roll: 0.003133589250640952
+        l_shoulder_yaw: 0.0052354842082954862
+        l_elbow: 1.0228361158981079
+        r_shoulder_pitch: -0.090999640964740086
+        r_shoulder_roll: 0.0031335892506413553
+        r_shoulder_yaw: 0.0052354842082952572
+        r_elbow: 1.0228361158981074
         l_hip_pitch: 0
         l_hip_roll: 0
         l_hip_yaw: 0
@@ -76,14 +76,14 @@ postures:
       joints:
         torso_roll: 0
         torso_yaw: 0
-        l_shoulder_pitch: 0.031672989919877055
-        l_shoulder_roll: 0.0070818171044337861
-        l_shoulder_yaw: 0.0075469817553937999
-        l_elbow: 1.4217112169572901
-        r_shoulder_pitch: 0.031672989919876909
-        r_shoulder_roll: 0.007081817104434002
-        r_shoulder_yaw: 0.0075469817553936915
-        r_elbow: 1.4217112169572899
+        l_shoulder_pitch: -0.057439035530009425
+        l_shoulder_roll: 0.0044570109858659409
+        l_shoulder_yaw: 0.006171840425307394
+        l_elbow: 1.1840135235178963
+        r_shoulder_pitch: -0.057439035530009508
+        r_shoulder_roll: 0.0044570109858659054
+        r_shoulder_yaw: 0.0061718404253074946
+        r_elbow: 1.1840135235178963
         l_hip_pitch: 0
         l_hip_roll: 0
         l_hip_yaw: 0
@@ -100,14 +100,14 @@ postures:
       joints:
         torso_roll: 0
         torso_yaw: 0
-        l_shoulder_pitch: -0.06206091265825666
-        l_shoulder_roll: 0.0038306348989680045
-        l_shoulder_yaw: 0.003571101586771644
-        l_elbow: 1.5439062935152776
-        r_shoulder_pitch: -0.062060912658257042
-        r_shoulder_roll: 0.003830634898968165
-        r_shoulder_yaw: 0.0035711015867715863
-        r_elbow: 1.5439062935152779
+        l_shoulder_pitch: -0.042481046679289571
+        l_shoulder_roll: 0.0053588751024624378
+        l_shoulder_yaw: 0.0063836150197058399
+        l_elbow: 1.3195757699672019
+        r_shoulder_pitch: -0.042481046679289612
+        r_shoulder_roll: 0.005358875102462691
+        r_shoulder_yaw: 0.0063836150197057783
+        r_elbow: 1.3195757699672019
         l_hip_pitch: 0
         l_hip_roll: 0
         l_hip_yaw: 0

@@ -16,6 +16,7 @@
 #include "ergolift/config/standing_scene.hpp"
 #include "ergolift/platform/drives_config.hpp"
 #include "ergolift/sim/human_motion.hpp"
+#include "ergolift/sim/human_postures.hpp"
 #include "ergolift/sim/measures.hpp"
 #include "ergolift/sim/robot_computer_link.hpp"
 #include "ergolift/sim/robot_references.hpp"
@@ -118,20 +119,47 @@ struct ClosedLoop {
         Scene::make(scenario, robot_arms, human_arms, opt.robot_heights[0], opt.robot_elbow_margin);
     const Scene high =
         Scene::make(scenario, robot_arms, human_arms, opt.robot_heights[1], opt.robot_elbow_margin);
-    const Scene human_low = Scene::make(scenario, robot_arms, human_arms, opt.human_heights[0]);
-    const Scene human_high = Scene::make(scenario, robot_arms, human_arms, opt.human_heights[1]);
-    HumanPose pose_low, pose_high;
-    pose_low.p_IB = human_low.inputs.q_human.p_IB;
-    pose_low.R_IB = human_low.inputs.q_human.R_IB;
-    pose_low.s = human_low.inputs.q_human.s;
-    pose_high = pose_low;
-    pose_high.p_IB.z() = human_high.inputs.q_human.p_IB.z();  // feet stay where they are
-    pose_high.s = human_high.inputs.q_human.s;
+    // The person's path: with their hands at the box's handles as the box goes from the low
+    // scene's height to the high one's (human_postures.hpp: squatting, balanced, the feet
+    // where the low scene put them), or between standing scenes at human_heights, the hands
+    // that high wherever the box is.
+    std::vector<HumanPose> path;
+    auto to_pose = [](const rbd::Configuration<Human>& q) {
+      HumanPose p;
+      p.p_IB = q.p_IB;
+      p.R_IB = q.R_IB;
+      p.s = q.s;
+      return p;
+    };
+    if (opt.human_at_handles) {
+      auto handles = [&](const Eigen::Vector3d& p_box) {
+        std::vector<Eigen::Vector3d> p;
+        for (const auto& c : S::contacts)
+          if (c.agent == control::Agent::human && c.kind == control::ContactKind::grasp)
+            p.push_back(p_box + Eigen::Map<const Eigen::Vector3d>(Object::p_BF[c.object_frame].data()));
+        return p;
+      };
+      rbd::Configuration<Human> q = low.inputs.q_human;
+      for (int k = 0; k < opt.human_path_nodes; ++k) {
+        const double w = static_cast<double>(k) / (opt.human_path_nodes - 1);
+        q = human_posture_at<S>(q, handles((1.0 - w) * low.inputs.q_object.p_IB + w * high.inputs.q_object.p_IB));
+        path.push_back(to_pose(q));
+      }
+    } else {
+      const Scene human_low = Scene::make(scenario, robot_arms, human_arms, opt.human_heights[0]);
+      const Scene human_high = Scene::make(scenario, robot_arms, human_arms, opt.human_heights[1]);
+      HumanPose high_pose = to_pose(human_low.inputs.q_human);
+      high_pose.p_IB.z() = human_high.inputs.q_human.p_IB.z();  // feet stay where they are
+      high_pose.s = human_high.inputs.q_human.s;
+      path = {to_pose(human_low.inputs.q_human), high_pose};
+    }
+    const HumanPose& pose_low = path.front();
+    const HumanPose& pose_high = path.back();
     std::unique_ptr<HumanMotion> motion;
     if (opt.motion == "lift") {
-      motion = std::make_unique<WaypointMotion>(WaypointMotion::lift(pose_low, pose_high));
+      motion = std::make_unique<PathMotion>(PathMotion::lift(path));
     } else if (opt.motion == "updown") {
-      motion = std::make_unique<WaypointMotion>(WaypointMotion::up_and_down(pose_low, pose_high));
+      motion = std::make_unique<PathMotion>(PathMotion::up_and_down(path));
     } else {
       std::vector<std::string> names(Human::joint_names.begin(), Human::joint_names.end());
       motion = std::make_unique<RecordedMotion>(opt.motion, names, pose_low);
@@ -145,7 +173,7 @@ struct ClosedLoop {
         opt.references_on_the_box_path && built_in
             ? robot_references_along_the_box<S>(
                   low.inputs.q_robot,
-                  [&](double w) { return to_configuration(blend(pose_low, pose_high, w)); },
+                  [&, along = PathMotion::lift(path)](double w) { return to_configuration(along.on_path(w)); },
                   RobotReferenceOptions{opt.reference_postures})
             : std::vector<Eigen::VectorXd>{low.inputs.q_robot.s, high.inputs.q_robot.s};
     control::ControllerParameters<S> params = config::controller_parameters<S>(scenario, postures);

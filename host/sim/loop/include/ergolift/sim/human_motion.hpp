@@ -3,12 +3,14 @@
 // kinematically: the motion gives the base pose and the joint positions at any time; the
 // loop differentiates it numerically (central differences) for ν_H and ν̇_H.
 //
-// Built-in motions (waypoints of whole configurations joined by minimum-jerk segments,
-// s(τ) = 10τ³ − 15τ⁴ + 6τ⁵, so velocity and acceleration are zero at every waypoint):
+// Built-in motions: a path of poses from `low` (w = 0) to `high` (w = 1) — the nodes, evenly
+// spaced in w and blended between neighbours — travelled with minimum-jerk timing,
+// w(τ) = 10τ³ − 15τ⁴ + 6τ⁵ on each segment, so velocity and acceleration are zero at every
+// stop:
 //   lift    hold `low` 1 s, rise to `high` in 3 s, hold 2 s                    (6 s)
 //   updown  hold `low` 1 s, then twice: rise 3 s, hold 1 s, lower 3 s, hold 1 s (17 s)
-// `low` and `high` are the person's standing postures with the hands at the scenario's
-// lowest and highest reference box height (feet fixed on the ground).
+// `low` and `high` are the person's postures with the hands at the box's handles at its
+// lowest and highest height; the nodes between keep the feet where they are.
 //
 // Recorded motion file (CSV): a header line `time,<joint>,<joint>,...` naming some or all
 // of the person's joints (radians), then one line per sample, times strictly increasing,
@@ -35,22 +37,26 @@ class HumanMotion {
   virtual double duration() const = 0;
 };
 
-// Minimum-jerk segments between waypoints (times strictly increasing).
-class WaypointMotion final : public HumanMotion {
+// A path of poses travelled with minimum-jerk segments between stops (times strictly
+// increasing, each stop a place w ∈ [0, 1] on the path).
+class PathMotion final : public HumanMotion {
  public:
-  struct Waypoint {
+  struct Stop {
     double time;
-    HumanPose pose;
+    double w;
   };
-  explicit WaypointMotion(std::vector<Waypoint> waypoints);
+  PathMotion(std::vector<HumanPose> nodes, std::vector<Stop> stops);
   HumanPose at(double t) const override;
-  double duration() const override { return waypoints_.back().time; }
+  double duration() const override { return stops_.back().time; }
+  // The pose at w on the path (nodes evenly spaced in w, blended between neighbours).
+  HumanPose on_path(double w) const;
 
-  static WaypointMotion lift(const HumanPose& low, const HumanPose& high);
-  static WaypointMotion up_and_down(const HumanPose& low, const HumanPose& high, int cycles = 2);
+  static PathMotion lift(std::vector<HumanPose> nodes);
+  static PathMotion up_and_down(std::vector<HumanPose> nodes, int cycles = 2);
 
  private:
-  std::vector<Waypoint> waypoints_;
+  std::vector<HumanPose> nodes_;
+  std::vector<Stop> stops_;
 };
 
 // A recorded file (format above). Throws codegen::InputError naming the file, the line and
@@ -70,7 +76,7 @@ class RecordedMotion final : public HumanMotion {
 
 double minimum_jerk(double tau);  // 0 at τ ≤ 0, 1 at τ ≥ 1
 // The pose a fraction w of the way from a to b (positions and joints linearly, the base's
-// orientation by slerp): the waypoint motions' path.
+// orientation by slerp): the path between neighbouring nodes.
 HumanPose blend(const HumanPose& a, const HumanPose& b, double w);
 
 }  // namespace ergolift::sim

@@ -32,12 +32,19 @@ struct SimOptions {
   double shoe_force_noise = 0.0;    // N, standard deviation per force component
   double shoe_moment_noise = 0.0;   // N m, per moment component
   unsigned seed = 1;
-  // Box heights (m above the soles) of the standing scenes (config::StandingScene): the
-  // robot's low scene, where the world starts, and the person's low and high postures, which
-  // the built-in motions blend between. The robot's high scene is its second reference
-  // posture only for a motion file (references_on_the_box_path below). The scenes stand
-  // straight (no squat), so the heights are those the agents' arms reach.
+  // The robot's hand heights (m above the soles) of its standing scenes
+  // (config::StandingScene): the low one, where the world starts with the box at its hands,
+  // and the high one, where the box ends (and the robot's second reference posture, for a
+  // motion file: references_on_the_box_path below). The robot stands straight (no squat),
+  // so the heights are those its arms reach.
   double robot_heights[2] = {0.60, 0.75};
+  // The person's hands at the box's handles all along (human_postures.hpp: they squat as
+  // low as that takes, balanced, the feet where the low scene put them), at
+  // human_path_nodes postures as the box goes from the low scene's height to the high one's;
+  // or, with human_at_handles false, the person's standing scenes at human_heights, their
+  // hands that high above the soles wherever the box is (the welds then keep the offset).
+  bool human_at_handles = true;
+  int human_path_nodes = 17;
   double human_heights[2] = {0.95, 1.10};
   // The robot scenes keep the elbows this far (rad) inside their limits. A straight arm is a
   // singularity of the hand's position: near it the swivel of an arm held at a point has
