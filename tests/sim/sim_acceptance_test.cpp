@@ -16,9 +16,11 @@
 
 #include <unistd.h>
 
+#include "ergolift/gen/paper/controller.hpp"  // first: compiled once, in its library
 #include "ergolift/codegen/scenario.hpp"
 #include "ergolift/sim/human_motion.hpp"
 #include "ergolift/sim/simulation.hpp"
+#include "human_posture_checks.hpp"
 #include "paper_figures.hpp"
 
 namespace {
@@ -145,6 +147,14 @@ TEST(SimAcceptance, TheLiftThroughTheCanStackMatchesTheDirectConnection) {
   expect_paper_figures(can);
   expect_same_measures(can, direct, 5e-3, 0.05);
   EXPECT_NEAR(can.follow_error_max, direct.follow_error_max, 1e-3);
+}
+
+// The person holds the paper box's handles squatting, balanced, the feet kept.
+TEST(HumanPostures, HoldTheHandlesSquattingBalancedWithTheFeetKept) {
+  using S = ergolift::gen::paper::Scenario;
+  const auto scenario = ergolift::codegen::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml");
+  ergolift::test::expect_human_posture_at_handles<S>(scenario, ergolift::config::find_arm_joints<S::Robot>(),
+                                                     ergolift::config::find_arm_joints<S::Human>());
 }
 
 // The following lag is the delay that aligns the robot's rise with the person's.

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ergolift/sim/closed_loop.hpp"
+#include "human_posture_checks.hpp"
 #include "paper_figures.hpp"
 
 namespace {
@@ -49,6 +50,13 @@ SimReport run(const std::string& motion) {
 // The QP plans these models' grasps at exactly their 20 N bound (sideways handles held by
 // friction); the soft welds give it within 0.1 N. iCubGazeboV3.urdf gives every joint an
 // effort limit of 50000 N m, so the torque limits are always met there.
+// The 48-DoF human holds the authors' box's handles squatting, balanced, the feet kept.
+TEST(SimReference, TheHumanHoldsTheHandlesSquattingBalancedWithTheFeetKept) {
+  const auto scenario = ergolift::codegen::load_scenario(ERGOLIFT_CONTROL_REFERENCE_SCENARIO);
+  ergolift::test::expect_human_posture_at_handles<ergolift::gen::control_reference::Scenario>(
+      scenario, ergolift::config::find_arm_joints<Loop::Robot>(), human_arms());
+}
+
 TEST(SimReference, LiftMeetsThePaperFigures) { ergolift::test::expect_paper_figures(run("lift"), 0.1); }
 TEST(SimReference, UpAndDownMeetsThePaperFigures) {
   ergolift::test::expect_paper_figures(run("updown"), 0.1);
