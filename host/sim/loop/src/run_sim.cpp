@@ -47,7 +47,9 @@ constexpr const char* kUsage =
     "  DIR/report.json, DIR/references.yaml (the robot's reference postures, written before\n"
     "  the run: what `ergolift-rt run --references` reads with --drives udp) and PNG plots\n"
     "  drawn by gnuplot (default DIR: sim_out). --json prints\n"
-    "  the report on stdout. Exit status 1\n"
+    "  the report on stdout. The person holds the box's handles, squatting as low as that\n"
+    "  takes; --human-heights makes them stand with their hands at those heights instead.\n"
+    "  Exit status 1\n"
     "  when the lift fails (robot falls, box drops, QP fails persistently), 2 on bad input\n"
     "  or when the plots cannot be made.\n";
 
@@ -210,6 +212,8 @@ int run_sim(int argc, char** argv) {
         h[0] = number(v.substr(0, comma));
         h[1] = number(v.substr(comma + 1));
         if (!(h[0] > 0 && h[1] > h[0])) throw codegen::InputError(a + ": expected 0 < LOW < HIGH");
+        // The person then stands at those hand heights instead of holding the handles.
+        if (a == "--human-heights") opt.human_at_handles = false;
       } else if (a == "--advancement-gain") {
         opt.advancement_gain = number(value());
         if (opt.advancement_gain < 0) throw codegen::InputError("--advancement-gain: must not be negative");
