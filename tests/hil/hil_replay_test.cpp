@@ -66,8 +66,9 @@ fs::path copy_trace(const std::string& name) {
   return d;
 }
 
-// Applies `edit` to every cycle row of the run phase of d/trace/cycles.csv, column `column`.
-void edit_run_rows(const fs::path& d, const std::string& column, double delta) {
+// Adds `delta` to column `column` of d/trace/cycles.csv in the run phase's rows from cycle
+// `from` on.
+void edit_run_rows(const fs::path& d, const std::string& column, double delta, int from = 0) {
   std::istringstream in(read_text(d / "trace" / "cycles.csv"));
   std::string line, out;
   std::getline(in, line);
@@ -86,7 +87,11 @@ void edit_run_rows(const fs::path& d, const std::string& column, double delta) {
     std::istringstream l(line);
     std::string cell;
     while (std::getline(l, cell, ',')) cells.push_back(cell);
-    if (cells[0] == "run") cells[index] = std::to_string(std::stod(cells[index]) + delta);
+    if (cells[0] == "run" && std::stoi(cells[1]) >= from) {
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, "%.17g", std::stod(cells[index]) + delta);
+      cells[index] = buffer;
+    }
     std::string joined;
     for (std::size_t i = 0; i < cells.size(); ++i) joined += (i ? "," : "") + cells[i];
     out += joined + "\n";
@@ -125,6 +130,18 @@ TEST(HilReplay, ADriftingBaseEstimateGivesOtherCommandsAndFails) {
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("target torque differs by"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("command frame "), std::string::npos) << r.err;
+  fs::remove_all(d);
+}
+
+// The box dropping 2 cm in the middle of the trace changes the robot's commands: its PD
+// correction reaches the robot's grasps (an offset present from the first cycle would not:
+// the controller takes the box's offset to the person's hands at activation).
+TEST(HilReplay, ABoxThatDropsGivesOtherCommandsAndFails) {
+  const fs::path d = copy_trace("dropping_box");
+  edit_run_rows(d, "object.p_IB[2]", -0.02, 50);
+  const RtRun r = run_rt("--can replay:" + (d / "trace").string(), d);
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("target torque differs by"), std::string::npos) << r.err;
   fs::remove_all(d);
 }
 
