@@ -92,7 +92,6 @@ can::TransportStatus UdpTunnel::receive(can::Frame& frame) noexcept {
       continue;
     }
     if (!keep_sender_timestamps_) frame.timestamp_ns = realtime_ns();
-    ++received_;
     return can::TransportStatus::ok;
   }
 }

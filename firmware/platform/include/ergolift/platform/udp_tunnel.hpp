@@ -53,7 +53,6 @@ class UdpTunnel final : public Transport {
   // Waits until a datagram is waiting or `timeout_ms` passed; true when one is waiting.
   bool wait_readable(int timeout_ms) noexcept { return socket_->wait_readable(timeout_ms); }
   [[nodiscard]] std::uint64_t malformed() const noexcept { return malformed_; }
-  [[nodiscard]] std::uint64_t frames_received() const noexcept { return received_; }
   [[nodiscard]] int last_errno() const noexcept { return socket_->last_errno(); }
 
   // The datagram codec (also used by tests).
@@ -66,7 +65,6 @@ class UdpTunnel final : public Transport {
   std::vector<can::pdo::BusKind> channels_;
   bool keep_sender_timestamps_ = false;
   std::uint64_t malformed_ = 0;
-  std::uint64_t received_ = 0;
 };
 
 }  // namespace ergolift::platform

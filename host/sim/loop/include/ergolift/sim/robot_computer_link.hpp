@@ -131,8 +131,6 @@ class RobotComputerLink {
   RobotComputerLink& operator=(const RobotComputerLink&) = delete;
 
   [[nodiscard]] double applied_torque(std::size_t j) const { return drives_.applied_torque(j); }
-  // The robot computer's report of the last cycle (its drives' state among it).
-  [[nodiscard]] const rt::Report<S>& report() const { return *report_; }
 
   // The end of the run: the trace's files, or the stop message to the robot computer.
   void finish(std::int64_t now_ns) {
