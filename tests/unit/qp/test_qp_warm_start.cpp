@@ -68,6 +68,44 @@ TEST(QpWarmStart, ArbitraryInitialActiveSetsAreSafe) {
   }
 }
 
+// When the optimum moves to another vertex between two ticks, the previous active set needs
+// many removals; past Settings::warm_start_drop_limit the solve restarts with the previous
+// sides entering first. Both ways give the cold answer; the restart bounds the worst tick.
+// (Changes of 3 % a tick make such ticks common; the mean is about the same both ways.)
+TEST(QpWarmStart, MovedVertexRestartBoundsTheWorstTick) {
+  Fixture<kN, kNEq, kNIneq> restarting;
+  Fixture<kN, kNEq, kNIneq> dropping;
+  Fixture<kN, kNEq, kNIneq> cold;
+  dropping.solver->settings().warm_start_drop_limit = -1;  // never restart
+  int restarting_worst = 0;
+  int dropping_worst = 0;
+  for (unsigned seed = 0; seed < 20; ++seed) {
+    RandomQpSequence<kN, kNEq, kNIneq> sequence(1000 + seed);
+    sequence.get(*cold.problem);
+    ASSERT_EQ(restarting.solver->solve(*cold.problem, *restarting.result), QpStatus::optimal);
+    ASSERT_EQ(dropping.solver->solve(*cold.problem, *dropping.result), QpStatus::optimal);
+    for (int tick = 0; tick < 100; ++tick) {
+      sequence.advance(0.03);
+      sequence.get(*cold.problem);
+      ASSERT_EQ(cold.solver->solve(*cold.problem, *cold.result), QpStatus::optimal);
+      for (auto* f : {&restarting, &dropping}) {
+        ASSERT_EQ(f->solver->solve(*cold.problem, f->result->active_set, *f->result),
+                  QpStatus::optimal)
+            << "seed " << seed << " tick " << tick;
+        ASSERT_LE(f->result->kkt.max(), kCertified);
+        ASSERT_LE((f->result->x - cold.result->x).norm(),
+                  1e-7 * (1.0 + cold.result->x.norm()));
+      }
+      restarting_worst = std::max(restarting_worst, restarting.result->iterations);
+      dropping_worst = std::max(dropping_worst, dropping.result->iterations);
+    }
+  }
+  std::printf("[ stats    ] 2000 ticks changing 3 %%: worst tick %d active-set changes with the "
+              "restart, %d without\n",
+              restarting_worst, dropping_worst);
+  EXPECT_LT(restarting_worst, dropping_worst);
+}
+
 // ---- no heap in a solve
 
 TEST(QpHeap, SolvesDoNotAllocate) {
@@ -87,7 +125,14 @@ TEST(QpHeap, SolvesDoNotAllocate) {
     allocations += counter.allocations();
     solves += 2;
   }
-  // Also the failure paths.
+  // The restart of a poor warm start, and the failure paths.
+  {
+    ergolift::qp::ActiveSet<kN, kNIneq> initial;
+    for (int i = 0; i < kNIneq; i += 2) initial.rows(i) = active_side::lower;
+    ergolift::test::HeapCounter counter;
+    EXPECT_EQ(f.solver->solve(*f.problem, initial, *f.result), QpStatus::optimal);
+    allocations += counter.allocations();
+  }
   {
     f.problem->l(0) = 1.0;
     f.problem->u(0) = 0.0;

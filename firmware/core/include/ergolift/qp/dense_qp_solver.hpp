@@ -8,7 +8,7 @@
 // Requirements: H symmetric (checked, to 1e-12 of its largest diagonal entry) and positive
 // definite on the null space of A_eq (in particular: H positive definite). A failed Cholesky
 // factorisation of the reduced Hessian gives invalid_input. All data finite except bounds,
-// which may be ±∞ (entries of A above ~1e154 in magnitude count as infinite).
+// which may be ±∞.
 //
 // Method.
 //  1. Eliminate the equalities (equality_elimination.hpp): x = x_p + Z w with Z a basis of
@@ -26,12 +26,16 @@
 //     (dependent ones are skipped), then w(W), u(W) are computed directly and sides with
 //     negative multipliers leave until u ≥ 0. This is a valid dual-feasible start whatever
 //     H and A did since the active set was found. A cold start is an empty active set.
+//     If more than Settings::warm_start_drop_limit sides would have to leave, the optimum
+//     has moved to another vertex: the working set is emptied instead, and in step 4 the
+//     given sides enter first (the most violated of them each time) before any other.
 //  4. Iterations: take the most violated side (distance scaled by ‖a‖), step along the
 //     primal direction z = J₂J₂ᵀn and the dual direction r = R⁻¹J₁ᵀn, removing sides whose
 //     multiplier reaches zero, until the side is active. Repeat until no side is violated.
 //     No primal direction and no blocking multiplier means infeasible: reported at once,
 //     not by running to the cap.
-//  5. Recompute w and u from the final factorisation, recover the equality multipliers
+//  5. Recompute w and u from the final factorisation (unless step 4 took no step: then they
+//     come from it already), recover the equality multipliers
 //     from A_eqᵀ y_eq = −(Hx + g + Aᵀy + y_x), compute the KKT residuals of the original
 //     problem and report optimal only if they are within Settings::certificate_tolerance.
 // Result::iterations counts active-set changes in steps 3 and 4 (the sides entering in the
@@ -109,9 +113,10 @@ class DenseQpSolver {
     active_code_.setZero(n);
     active_sigma_.setZero(n);
     ax_.setZero(n_ineq);
-    row_norm_.setZero(n_ineq);
     inverse_row_norm_.setZero(n_ineq);
     state_.setZero(n_ineq + n);
+    prior_code_.setZero(n_ineq + n);
+    prior_sigma_.setZero(n_ineq + n);
     kkt_products_.hx.setZero(n);
     kkt_products_.aeq_t_y.setZero(n);
     kkt_products_.a_t_y.setZero(n);
@@ -155,7 +160,10 @@ class DenseQpSolver {
   [[nodiscard]] double reduced_rhs(const ProblemType& p, int code, int sigma) const noexcept {
     return side_rhs(p, code, sigma) - side_dot(p, code, sigma, elimination_.particular_solution());
   }
-  // d = Jᵀ Zᵀ n for the side.
+  // d = Jᵀ Zᵀ n for the side. Products of this form (Mᵀv, dot products along the columns of a
+  // small run-time-sized block) are evaluated coefficient by coefficient (lazyProduct):
+  // Eigen's matrix-vector kernel spends more on its set-up than on the ≤ 48 × 48 product
+  // (on bench_qp, 1 µs of a 20 µs warm solve).
   void compute_d(const ProblemType& p, int code, int sigma) noexcept {
     const int m = m_;
     const auto& Z = elimination_.null_space();
@@ -167,12 +175,12 @@ class DenseQpSolver {
       while (first < last && row_(first) == 0.0) ++first;
       while (last > first && row_(last) == 0.0) --last;
       const int span = last - first + 1;
-      normal_.head(m).noalias() =
-          Z.middleRows(first, span).transpose() * row_.segment(first, span);
+      normal_.head(m) =
+          Z.middleRows(first, span).transpose().lazyProduct(row_.segment(first, span));
     } else {
       normal_.head(m) = static_cast<double>(sigma) * Z.row(code - n_ineq_).transpose();
     }
-    d_.head(m).noalias() = J_.topLeftCorner(m, m).transpose() * normal_.head(m);
+    d_.head(m) = J_.topLeftCorner(m, m).transpose().lazyProduct(normal_.head(m));
   }
 
   // ---- factorisation updates
@@ -264,6 +272,7 @@ class DenseQpSolver {
   }
 
   void update_x() noexcept {
+    ax_current_ = false;
     x_ = elimination_.particular_solution();
     x_.noalias() += elimination_.null_space() * w_.head(m_);
   }
@@ -279,7 +288,7 @@ class DenseQpSolver {
     for (int j = 0; j < q; ++j) {
       work_(j) = (b_active_(j) - R_.col(j).head(j).dot(work_.head(j))) / R_(j, j);
     }
-    work2_.head(m).noalias() = J_.topLeftCorner(m, m).transpose() * g_reduced_.head(m);
+    work2_.head(m) = J_.topLeftCorner(m, m).transpose().lazyProduct(g_reduced_.head(m));
     d_.head(q) = work_.head(q) + work2_.head(q);
     w_.head(m).noalias() = J_.topLeftCorner(m, q) * work_.head(q);
     w_.head(m).noalias() -= J_.block(0, q, m, m - q) * work2_.segment(q, m - q);
@@ -289,11 +298,13 @@ class DenseQpSolver {
   }
 
   // ---- validation
-  [[nodiscard]] static bool valid_bounds(double lo, double hi) noexcept {
-    return !std::isnan(lo) && !std::isnan(hi) && lo <= hi && lo != kInfinity && hi != -kInfinity;
+  // lo ≤ hi, lo ≠ +∞, hi ≠ −∞, neither NaN (a NaN fails every comparison).
+  template <typename V>
+  [[nodiscard]] static bool valid_bounds(const V& lo, const V& hi) noexcept {
+    return lo.size() == 0 || (lo.array() <= hi.array() && lo.array() < kInfinity &&
+                              hi.array() > -kInfinity)
+                                 .all();
   }
-  // Also computes the row norms of A, whose finiteness proves A finite (an entry above
-  // ~1e154 in magnitude overflows its row's norm and is rejected too).
   [[nodiscard]] bool valid(const ProblemType& p) noexcept {
     if (p.H.rows() != n_ || p.H.cols() != n_ || p.g.size() != n_ || p.A_eq.rows() != n_eq_ ||
         p.A_eq.cols() != n_ || p.b_eq.size() != n_eq_ || p.A.rows() != n_ineq_ ||
@@ -302,18 +313,10 @@ class DenseQpSolver {
       return false;
     }
     using detail::all_finite;
-    row_norm_ = p.A.rowwise().norm();
-    if (!all_finite(row_norm_) || !all_finite(p.g) || !all_finite(p.A_eq) ||
-        !all_finite(p.b_eq)) {
+    if (!all_finite(p.A) || !all_finite(p.g) || !all_finite(p.A_eq) || !all_finite(p.b_eq)) {
       return false;
     }
-    for (int i = 0; i < n_ineq_; ++i) {
-      if (!valid_bounds(p.l(i), p.u(i))) return false;
-    }
-    for (int i = 0; i < n_; ++i) {
-      if (!valid_bounds(p.lx(i), p.ux(i))) return false;
-    }
-    return valid_hessian(p.H);
+    return valid_bounds(p.l, p.u) && valid_bounds(p.lx, p.ux) && valid_hessian(p.H);
   }
   // H finite and symmetric to 1e-12 of its largest diagonal entry (which bounds every entry
   // of a positive semidefinite matrix). One pass: a non-finite entry off the diagonal makes
@@ -368,7 +371,11 @@ class DenseQpSolver {
     elimination_.solve_transposed(row_, result.y_eq);
     products.aeq_t_y.noalias() = p.A_eq.transpose() * result.y_eq;
     products.aeq_x.noalias() = p.A_eq * x_;
-    products.a_x.noalias() = p.A * x_;
+    if (ax_current_) {
+      products.a_x = ax_;
+    } else {
+      products.a_x.noalias() = p.A * x_;
+    }
     result.objective = x_.dot(0.5 * products.hx + p.g);
     result.kkt =
         kkt_residuals_from_products(p, result.x, result.y_eq, result.y, result.y_x, products);
@@ -382,23 +389,39 @@ class DenseQpSolver {
     return rhs - value > settings_.primal_tolerance * std::max(1.0, std::abs(rhs));
   }
 
-  // Picks the most violated inactive side. Returns false if none.
+  // 1 / ‖row i of A‖, computed when first needed in a solve (few rows are ever violated).
+  double inverse_row_norm(const ProblemType& p, int i) noexcept {
+    if (inverse_row_norm_(i) < 0.0) {
+      double norm = p.A.row(i).norm();
+      if (!std::isfinite(norm)) norm = p.A.row(i).stableNorm();  // entries above ~1e154
+      inverse_row_norm_(i) = 1.0 / std::max(norm, 1e-300);
+    }
+    return inverse_row_norm_(i);
+  }
+
+  // Picks the most violated inactive side (rows by distance, ‖a‖-scaled). Returns false if
+  // none. Leaves A x in ax_.
   bool most_violated(const ProblemType& p, int& code, int& sigma) noexcept {
     ax_.noalias() = p.A * x_;
+    ax_current_ = true;
     double worst = 0.0;
     code = -1;
     for (int i = 0; i < n_ineq_; ++i) {
       if (state_(i) != 0) continue;
-      const double scale = inverse_row_norm_(i);
-      if (violated(p.l(i), ax_(i)) && (p.l(i) - ax_(i)) * scale > worst) {
-        worst = (p.l(i) - ax_(i)) * scale;
-        code = i;
-        sigma = 1;
-      }
-      if (violated(-p.u(i), -ax_(i)) && (ax_(i) - p.u(i)) * scale > worst) {
-        worst = (ax_(i) - p.u(i)) * scale;
-        code = i;
-        sigma = -1;
+      if (violated(p.l(i), ax_(i))) {
+        const double distance = (p.l(i) - ax_(i)) * inverse_row_norm(p, i);
+        if (distance > worst) {
+          worst = distance;
+          code = i;
+          sigma = 1;
+        }
+      } else if (violated(-p.u(i), -ax_(i))) {
+        const double distance = (ax_(i) - p.u(i)) * inverse_row_norm(p, i);
+        if (distance > worst) {
+          worst = distance;
+          code = i;
+          sigma = -1;
+        }
       }
     }
     for (int k = 0; k < n_; ++k) {
@@ -439,7 +462,7 @@ class DenseQpSolver {
     H_reduced_.noalias() += X_basic_.topLeftCorner(r, m).transpose() * HZ_basic_.topLeftCorner(r, m);
     row_.noalias() = p.H * elimination_.particular_solution();
     row_ += p.g;
-    g_reduced_.head(m).noalias() = Z.transpose() * row_;
+    g_reduced_.head(m) = Z.transpose().lazyProduct(row_);
     llt_.compute(H_reduced_);
     if (llt_.info() != Eigen::Success) return false;
     // J = L⁻ᵀ (upper triangular) by back substitution on its rows, Lᵀ J = I:
@@ -457,10 +480,55 @@ class DenseQpSolver {
       }
       row.segment(i, m - i) *= 1.0 / L(i, i);
     }
+    reset_factorization();
+    return true;
+  }
+
+  // Empties the working set: J = L⁻ᵀ (J_rows_ keeps it from reduce()), q = 0.
+  void reset_factorization() noexcept {
+    const int m = m_;
+    for (int k = 0; k < q_; ++k) state_(active_code_(k)) = 0;
+    q_ = 0;
     J_.topLeftCorner(m, m).template triangularView<Eigen::Upper>() =
         J_rows_.topLeftCorner(m, m);
     J_.topLeftCorner(m, m).template triangularView<Eigen::StrictlyLower>().setZero();
-    return true;
+  }
+
+  // The sides of `initial` (with a finite bound) in code order, into prior_code_/sigma_.
+  void record_prior_sides(const ProblemType& p, const ActiveSetType& initial) noexcept {
+    prior_count_ = 0;
+    if (initial.rows.size() != n_ineq_ || initial.bounds.size() != n_) return;
+    for (int code = 0; code < n_ineq_ + n_; ++code) {
+      const std::int8_t side =
+          code < n_ineq_ ? initial.rows(code) : initial.bounds(code - n_ineq_);
+      if (side == active_side::inactive) continue;
+      const int sigma = side == active_side::lower ? 1 : -1;
+      if (std::isinf(side_rhs(p, code, sigma))) continue;
+      prior_code_(prior_count_) = code;
+      prior_sigma_(prior_count_) = static_cast<std::int8_t>(sigma);
+      ++prior_count_;
+    }
+  }
+
+  // Like most_violated, among the prior sides only.
+  bool most_violated_prior(const ProblemType& p, int& code, int& sigma) noexcept {
+    double worst = 0.0;
+    code = -1;
+    for (int k = 0; k < prior_count_; ++k) {
+      const int c = prior_code_(k);
+      if (state_(c) != 0) continue;
+      const int s = prior_sigma_(k);
+      const double rhs = side_rhs(p, c, s);
+      const double value = side_dot(p, c, s, x_);
+      if (!violated(rhs, value)) continue;
+      const double distance = (rhs - value) * (c < n_ineq_ ? inverse_row_norm(p, c) : 1.0);
+      if (distance > worst) {
+        worst = distance;
+        code = c;
+        sigma = s;
+      }
+    }
+    return code >= 0;
   }
 
   QpStatus run(const ProblemType& p, const ActiveSetType* initial, ResultType& result) noexcept {
@@ -469,7 +537,8 @@ class DenseQpSolver {
     m_ = 0;
     state_.setZero();
     if (!valid(p)) return finish(p, result, QpStatus::invalid_input);
-    inverse_row_norm_ = row_norm_.cwiseMax(1e-300).cwiseInverse();
+    inverse_row_norm_.setConstant(-1.0);  // not computed yet
+    ax_current_ = false;
 
     // Step 1: equalities.
     if (!elimination_.compute(p.A_eq, p.b_eq, settings_.dependence_tolerance)) {
@@ -480,18 +549,15 @@ class DenseQpSolver {
     if (!reduce(p)) return finish(p, result, QpStatus::invalid_input);
 
     // Step 3: warm start.
-    if (initial != nullptr && initial->rows.size() == n_ineq_ && initial->bounds.size() == n_) {
-      for (int code = 0; code < n_ineq_ + n_ && q_ < m_; ++code) {
-        const std::int8_t side =
-            code < n_ineq_ ? initial->rows(code) : initial->bounds(code - n_ineq_);
-        if (side == active_side::inactive) continue;
-        const int sigma = side == active_side::lower ? 1 : -1;
-        if (std::isinf(side_rhs(p, code, sigma))) continue;
-        compute_d(p, code, sigma);
-        add_to_factorization(code, sigma, 0.0);
-      }
+    prior_count_ = 0;
+    if (initial != nullptr) record_prior_sides(p, *initial);
+    for (int k = 0; k < prior_count_ && q_ < m_; ++k) {
+      compute_d(p, prior_code_(k), prior_sigma_(k));
+      add_to_factorization(prior_code_(k), prior_sigma_(k), 0.0);
     }
     solve_on_working_set(p);
+    bool guided = false;  // prior sides enter first in step 4
+    int drops = 0;
     while (true) {
       int worst = -1;
       double most_negative = 0.0;
@@ -505,7 +571,14 @@ class DenseQpSolver {
       if (result.iterations >= settings_.max_iterations) {
         return finish(p, result, QpStatus::iteration_limit);
       }
+      if (drops == settings_.warm_start_drop_limit) {
+        reset_factorization();
+        solve_on_working_set(p);
+        guided = true;
+        break;
+      }
       drop_from_factorization(worst);
+      ++drops;
       ++result.iterations;
       solve_on_working_set(p);
     }
@@ -514,7 +587,11 @@ class DenseQpSolver {
     // Step 4: Goldfarb–Idnani iterations.
     int code = -1;
     int sigma = 0;
-    while (most_violated(p, code, sigma)) {
+    bool stepped = false;
+    while (true) {
+      if (guided && !most_violated_prior(p, code, sigma)) guided = false;
+      if (!guided && !most_violated(p, code, sigma)) break;
+      stepped = true;
       double multiplier = 0.0;  // of the entering side
       while (true) {
         if (result.iterations >= settings_.max_iterations) {
@@ -567,9 +644,12 @@ class DenseQpSolver {
       }
     }
 
-    // Step 5: polish from the factorisation and certify.
-    solve_on_working_set(p);
-    for (int k = 0; k < q_; ++k) u_(k) = std::max(u_(k), 0.0);
+    // Step 5: polish from the factorisation (unless x and u come from it already: no step
+    // was taken since the warm start) and certify.
+    if (stepped) {
+      solve_on_working_set(p);
+      for (int k = 0; k < q_; ++k) u_(k) = std::max(u_(k), 0.0);
+    }
     if (!detail::all_finite(x_)) return finish(p, result, QpStatus::numerical_failure);
     return finish(p, result, QpStatus::optimal);
   }
@@ -606,8 +686,12 @@ class DenseQpSolver {
   Eigen::Matrix<int, N, 1> active_code_;
   Eigen::Matrix<int, N, 1> active_sigma_;
   Eigen::Matrix<double, NIneq, 1> ax_;
-  Eigen::Matrix<double, NIneq, 1> row_norm_;
-  Eigen::Matrix<double, NIneq, 1> inverse_row_norm_;
+  Eigen::Matrix<double, NIneq, 1> inverse_row_norm_;  // < 0: not computed in this solve
+  bool ax_current_ = false;                           // ax_ = A x_ for the current x_
+  // The sides of the warm start's active set (step 3).
+  Eigen::Matrix<int, detail::add_sizes(NIneq, N), 1> prior_code_;
+  Eigen::Matrix<std::int8_t, detail::add_sizes(NIneq, N), 1> prior_sigma_;
+  int prior_count_ = 0;
   Eigen::Matrix<std::int8_t, detail::add_sizes(NIneq, N), 1> state_;  // side active per code
   KktProducts<N, NEq, NIneq> kkt_products_;
 };
