@@ -467,18 +467,17 @@ class DenseQpSolver {
     if (llt_.info() != Eigen::Success) return false;
     // J = L⁻ᵀ (upper triangular) by back substitution on its rows, Lᵀ J = I:
     //   J(i, :) = (e_iᵀ − Σ_{k>i} L(k, i) J(k, :)) / L(i, i),  J(k, :) zero left of k.
-    // Rows of a row-major scratch vectorise. On the controller's QP (m = 30) the whole solve
-    // took 67 thousand time-stamp-counter cycles this way, 71 with Eigen's triangular solve
-    // against the identity and 77 with dot products column by column (host/qp/README.md).
+    // Whole rows of a row-major scratch (length N, zero outside the triangle) vectorise
+    // without run-time lengths: at m = 30 this takes 5.1 thousand cycles, against 8.3 with
+    // the rows' non-zero segments only, and more with Eigen's triangular solve against the
+    // identity or with dot products column by column (host/qp/README.md).
     const auto& L = llt_.matrixLLT();  // lower triangle holds L
     for (int i = m - 1; i >= 0; --i) {
       auto row = J_rows_.row(i);
-      row.segment(i, m - i).setZero();
+      row.setZero();
       row(i) = 1.0;
-      for (int k = i + 1; k < m; ++k) {
-        row.segment(k, m - k) -= L(k, i) * J_rows_.row(k).segment(k, m - k);
-      }
-      row.segment(i, m - i) *= 1.0 / L(i, i);
+      for (int k = i + 1; k < m; ++k) row -= L(k, i) * J_rows_.row(k);
+      row *= 1.0 / L(i, i);
     }
     reset_factorization();
     return true;
