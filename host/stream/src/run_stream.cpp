@@ -163,9 +163,12 @@ int run(const Arguments& a) {
   double t0 = rec.frames.empty() ? 0.0 : rec.frames.front().t;
   for (auto& frame : rec.frames) {
     if (a.count > 0 && static_cast<long>(sequence) >= a.count) break;
-    if (!estimator->step(frame, state)) continue;
+    // The frame arrives at its time (or at the rate's next slot) and is estimated and sent at
+    // once, as a live suit's frame would be: the state leaves as fresh as it can, and the
+    // estimate's compute does not run beside the readers just after a write.
     const double due = a.rate > 0.0 ? static_cast<double>(sequence) / a.rate : frame.t - t0;
     std::this_thread::sleep_until(start + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(due)));
+    if (!estimator->step(frame, state)) continue;
     state.sequence_number = ++sequence;
     if (!publisher.publish(state)) ++write_failures;
   }
