@@ -253,6 +253,24 @@ TEST(PlannerPaper, OptimisesThePersonsTorques) {
   }
 }
 
+// From the nominal start the feasibility stage lands far from the optimum; SLSQP must carry
+// the posture from there, not hand back its feasible start. (NLopt returns the best point
+// within its constraint tolerance; with one tighter than SLSQP's iterates reach, that was the
+// start, and the cold posture at 0.35 m cost 368 075 against 16 969 once optimised.)
+TEST(PlannerPaper, ColdSolveOptimisesFromItsFeasibleStart) {
+  const codegen::Scenario sc = paper_scenario();
+  PosturePlanner<Paper> planner(sc, PlannerSettings{});
+  for (double h : {0.35, 0.55}) {
+    const planner::PostureResult r = planner.solve(h);
+    ASSERT_TRUE(r.feasible) << r.message;
+    planner.set_height(h);
+    const planner::PostureResult start = planner.feasible_point(h, planner.nominal_start());
+    ASSERT_TRUE(start.feasible) << start.message;
+    EXPECT_LT(r.cost, 0.5 * start.cost) << "height " << h;
+    std::printf("height %.2f m: cold optimum %.1f, its feasible start %.1f\n", h, r.cost, start.cost);
+  }
+}
+
 TEST(PlannerPaper, InfeasibleHeightFailsClearly) {
   auto& s = paper_sweep();
   const planner::PostureResult r = s.planner.solve(2.0, &s.postures.back().result.x);

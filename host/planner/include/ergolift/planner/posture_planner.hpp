@@ -44,6 +44,12 @@ struct PlannerSettings {
   double human_standoff = 0.35;  // m
   double tolerance = 1e-6;       // accepted constraint residual (m, rad, N, N m)
   int max_evaluations = 3000;    // per NLopt stage
+  // Constraint tolerance given to SLSQP and AUGLAG (scaled rows: m, rad, 100 N, 100 N m).
+  // NLopt returns the best point it saw *within* this tolerance; SLSQP's iterates approach
+  // the constraints only to about 1e-8, so with a tighter one it hands back its feasible
+  // start however far it got (the cold posture at 0.35 m: cost 368 075 returned against
+  // 16 969 reached). The projection afterwards brings the answer to `tolerance`.
+  double nlopt_constraint_tolerance = 1e-7;
 };
 
 // Where the worst constraint is and by how much.
@@ -546,8 +552,12 @@ class PosturePlanner {
   }
 
   // Gauss-Newton projection onto the equalities (and the cone rows at or beyond their bound),
-  // minimum-norm steps; keeps the bounds.
+  // minimum-norm steps within the bounds: a variable that the step would push through its
+  // bound (and every fixed one, such as a point hold's moment) is held, and the step is
+  // recomputed on the others, so that clamping does not undo the projection.
   void project(Eigen::VectorXd& x) {
+    std::vector<double> lb, ub;
+    bounds(lb, ub);
     for (int it = 0; it < 8; ++it) {
       evaluate(x.data());
       if (worst_scaled(x) < 1e-11) return;
@@ -563,8 +573,21 @@ class PosturePlanner {
         A.row(ceq_.size() + a) = Jin_.row(active[a]);
         b(ceq_.size() + a) = cin_(active[a]) + 1e-10;  // onto the bound, just inside
       }
-      const Eigen::MatrixXd AAt = A * A.transpose() + 1e-14 * Eigen::MatrixXd::Identity(m, m);
-      x -= A.transpose() * AAt.ldlt().solve(b);
+      for (int k = 0; k < nx; ++k)
+        if (lb[k] == ub[k]) A.col(k).setZero();
+      Eigen::VectorXd step;
+      for (int pass = 0; pass < 2; ++pass) {
+        const Eigen::MatrixXd AAt = A * A.transpose() + 1e-14 * Eigen::MatrixXd::Identity(m, m);
+        step = A.transpose() * AAt.ldlt().solve(b);
+        bool held = false;
+        for (int k = 0; k < nx; ++k)
+          if (step(k) != 0.0 && (x(k) - step(k) < lb[k] || x(k) - step(k) > ub[k])) {
+            A.col(k).setZero();
+            held = true;
+          }
+        if (!held) break;
+      }
+      x -= step;
       clamp(x);
     }
   }
@@ -584,7 +607,8 @@ class PosturePlanner {
       nlopt_set_xtol_rel(opt, 1e-12);
     } else {
       nlopt_set_min_objective(opt, &f_cost, this);
-      const std::vector<double> teq(ceq_.size(), 1e-10), tin(cin_.size(), 1e-10);
+      const std::vector<double> teq(ceq_.size(), settings_.nlopt_constraint_tolerance),
+          tin(cin_.size(), settings_.nlopt_constraint_tolerance);
       nlopt_add_equality_mconstraint(opt, ceq_.size(), &f_eq, this, teq.data());
       nlopt_add_inequality_mconstraint(opt, cin_.size(), &f_in, this, tin.data());
       nlopt_set_ftol_rel(opt, 1e-10);
