@@ -9,8 +9,15 @@ namespace ergolift::test {
 // compression_tolerance: how far below 20 N the simulated grasps may be, for models on
 // which the QP plans them at exactly the bound (the soft welds give it within their
 // compliance).
-inline void expect_paper_figures(const sim::SimReport& r, double compression_tolerance = 0.0) {
+// low, high: the box heights the run must reach (the paper lifts from 0.35 to 0.75 m), within
+// 1 cm; a negative low skips the check (a hold).
+inline void expect_paper_figures(const sim::SimReport& r, double compression_tolerance = 0.0, double low = 0.35,
+                                 double high = 0.75) {
   ASSERT_FALSE(r.failed) << r.failure;
+  if (low >= 0.0) {
+    EXPECT_LT(r.box_height[0], low + 0.01);
+    EXPECT_GT(r.box_height[1], high - 0.01);
+  }
   for (int a = 0; a < 3; ++a) EXPECT_LT(r.position_error[a].max, 0.05) << "axis " << a;
   EXPECT_GE(r.compression_min, 20.0 - compression_tolerance);
   EXPECT_GE(r.planned_compression_min, 20.0 - 1e-6);

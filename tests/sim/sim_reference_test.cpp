@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "ergolift/sim/closed_loop.hpp"
-#include "human_posture_checks.hpp"
+#include "posture_checks.hpp"
 #include "paper_figures.hpp"
 
 namespace {
@@ -40,6 +40,10 @@ SimReport run(const std::string& motion) {
   // hold the handles, the up-and-down motion loses a robot foot in its second lowering (at
   // 13.5 s, a yaw moment building between the robot's feet), where the first passed.
   opt.human_at_handles = false;
+  // iCub reaches with its arms from standing scenes at 0.60 and 0.75 m.
+  opt.robot_whole_body = false;
+  opt.robot_heights[0] = 0.60;
+  opt.robot_heights[1] = 0.75;
   opt.human_heights[0] = 0.90;
   opt.human_heights[1] = 1.00;
   const SimReport r = Loop::run(opt, nullptr, {}, ergolift::config::find_arm_joints<Loop::Robot>(), human_arms());
@@ -57,9 +61,9 @@ TEST(SimReference, TheHumanHoldsTheHandlesSquattingBalancedWithTheFeetKept) {
       scenario, ergolift::config::find_arm_joints<Loop::Robot>(), human_arms());
 }
 
-TEST(SimReference, LiftMeetsThePaperFigures) { ergolift::test::expect_paper_figures(run("lift"), 0.1); }
+TEST(SimReference, LiftMeetsThePaperFigures) { ergolift::test::expect_paper_figures(run("lift"), 0.1, -1.0); }
 TEST(SimReference, UpAndDownMeetsThePaperFigures) {
-  ergolift::test::expect_paper_figures(run("updown"), 0.1);
+  ergolift::test::expect_paper_figures(run("updown"), 0.1, -1.0);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "ergolift/sim/human_motion.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -14,29 +15,41 @@ double minimum_jerk(double tau) {
   return tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
 }
 
-HumanPose blend(const HumanPose& a, const HumanPose& b, double w) {
-  HumanPose p;
-  p.p_IB = (1.0 - w) * a.p_IB + w * b.p_IB;
-  p.R_IB = Eigen::Quaterniond(a.R_IB).slerp(w, Eigen::Quaterniond(b.R_IB)).toRotationMatrix();
-  p.s = (1.0 - w) * a.s + w * b.s;
-  return p;
-}
-
 PathMotion::PathMotion(std::vector<HumanPose> nodes, std::vector<Stop> stops)
     : nodes_(std::move(nodes)), stops_(std::move(stops)) {
   if (nodes_.empty() || stops_.empty()) throw std::invalid_argument("motion: no nodes or no stops");
   for (std::size_t i = 1; i < stops_.size(); ++i)
     if (!(stops_[i].time > stops_[i - 1].time)) throw std::invalid_argument("motion: stop times must increase");
+  const int n = static_cast<int>(nodes_.size());
+  if (n == 1) return;
+  const int dims = 6 + static_cast<int>(nodes_.front().s.size());
+  Eigen::MatrixXd x(dims, n);
+  Eigen::RowVectorXd w(n);
+  for (int k = 0; k < n; ++k) {
+    const HumanPose& p = nodes_[k];
+    w(k) = static_cast<double>(k) / (n - 1);
+    const Eigen::AngleAxisd r(nodes_.front().R_IB.transpose() * p.R_IB);
+    x.col(k) << p.p_IB, r.angle() * r.axis(), p.s;
+  }
+  const int degree = std::min(3, n - 1);
+  for (int d = 0; d < dims; ++d)
+    splines_.push_back(Eigen::SplineFitting<Eigen::Spline<double, 1>>::Interpolate(x.row(d), degree, w));
 }
 
 HumanPose PathMotion::on_path(double w) const {
   if (nodes_.size() == 1) return nodes_.front();
-  const double x = std::clamp(w, 0.0, 1.0) * static_cast<double>(nodes_.size() - 1);
-  const std::size_t k = std::min(static_cast<std::size_t>(x), nodes_.size() - 2);
-  const double f = x - static_cast<double>(k);
-  if (f == 0.0) return nodes_[k];  // exactly (a blend's rotation round trip is not)
-  if (f == 1.0) return nodes_[k + 1];
-  return blend(nodes_[k], nodes_[k + 1], f);
+  w = std::clamp(w, 0.0, 1.0);
+  const double x = w * static_cast<double>(nodes_.size() - 1);
+  if (x == std::floor(x)) return nodes_[static_cast<std::size_t>(x)];  // exactly
+  Eigen::VectorXd c(splines_.size());
+  for (std::size_t d = 0; d < splines_.size(); ++d) c(static_cast<Eigen::Index>(d)) = splines_[d](w)(0);
+  HumanPose p;
+  p.p_IB = c.head<3>();
+  const Eigen::Vector3d r = c.segment<3>(3);
+  p.R_IB = nodes_.front().R_IB *
+           (r.norm() > 0.0 ? Eigen::AngleAxisd(r.norm(), r / r.norm()).toRotationMatrix() : Eigen::Matrix3d::Identity());
+  p.s = c.tail(c.size() - 6);
+  return p;
 }
 
 HumanPose PathMotion::at(double t) const {

@@ -37,7 +37,9 @@ std::string quoted(const std::string& s) {
 constexpr const char* kUsage =
     "usage: ergolift-sim [--scenario FILE] [--motion lift|updown|FILE] [--out DIR] [--json]\n"
     "                    [--duration S] [--shoe-noise N,NM] [--seed K]\n"
-    "                    [--robot-heights LOW,HIGH] [--human-heights LOW,HIGH]\n"
+    "                    [--robot-heights LOW,HIGH] [--robot-reach whole-body|arms]\n"
+    "                    [--robot-stand-height H] [--robot-trunk-weights SQUAT,PATH]\n"
+    "                    [--human-heights LOW,HIGH]\n"
     "                    [--robot-elbow-margin RAD] [--reference-postures N]\n"
     "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
     "                    [--drives none|memory|udp:LOCAL:PEER [--sensors udp:LOCAL:PEER]]\n"
@@ -67,7 +69,8 @@ std::string report_json(const SimReport& r) {
   o << "{\n  \"motion\": " << quoted(r.motion) << ",\n  \"drives\": " << quoted(r.drives)
     << ",\n  \"duration\": " << num(r.duration)
     << ",\n  \"ticks\": " << r.ticks << ",\n  \"failed\": " << (r.failed ? "true" : "false")
-    << ",\n  \"failure\": " << quoted(r.failure) << ",\n  \"box_position_error\": {";
+    << ",\n  \"failure\": " << quoted(r.failure) << ",\n  \"box_height\": {\"min\": " << num(r.box_height[0])
+    << ", \"max\": " << num(r.box_height[1]) << "},\n  \"box_position_error\": {";
   for (int a = 0; a < 3; ++a)
     o << (a ? ", " : "") << "\"" << axes[a] << "\": {\"max\": " << num(r.position_error[a].max)
       << ", \"rms\": " << num(r.position_error[a].rms) << "}";
@@ -112,6 +115,7 @@ std::string report_summary(const SimReport& r) {
   const std::string result = r.failed ? "FAILED, " + r.failure : "completed";
   add("%s: %.2f s simulated (drives: %s) in %.1f s: %s\n", r.motion.c_str(), r.duration,
       r.drives.c_str(), r.wall_time, result.c_str());
+  add("  box height %.3f to %.3f m\n", r.box_height[0], r.box_height[1]);
   add("  box position error max x %.1f  y %.1f  z %.1f mm (paper: under 50 mm)\n",
       1e3 * r.position_error[0].max, 1e3 * r.position_error[1].max, 1e3 * r.position_error[2].max);
   add("  box orientation error max roll %.2g  pitch %.2g  yaw %.2g rad\n", r.orientation_axis[0].max,
@@ -229,6 +233,21 @@ int run_sim(int argc, char** argv) {
         opt.sensors = value();
       } else if (a == "--record-trace") {
         opt.trace_dir = value();
+      } else if (a == "--robot-reach") {
+        const std::string v = value();
+        if (v != "whole-body" && v != "arms") throw codegen::InputError("--robot-reach: '" + v + "' is whole-body or arms");
+        opt.robot_whole_body = v == "whole-body";
+      } else if (a == "--robot-stand-height") {
+        opt.robot_stand_height = number(value());
+        if (!(opt.robot_stand_height > 0)) throw codegen::InputError("--robot-stand-height: must be positive");
+      } else if (a == "--robot-trunk-weights") {
+        const std::string v = value();
+        const auto comma = v.find(',');
+        if (comma == std::string::npos) throw codegen::InputError(a + ": expected SQUAT,PATH");
+        opt.robot_squat_trunk_weight = number(v.substr(0, comma));
+        opt.robot_path_trunk_weight = number(v.substr(comma + 1));
+        if (!(opt.robot_squat_trunk_weight > 0 && opt.robot_path_trunk_weight > 0))
+          throw codegen::InputError(a + ": the weights must be positive");
       } else if (a == "--robot-elbow-margin") {
         opt.robot_elbow_margin = number(value());
         if (opt.robot_elbow_margin < 0) throw codegen::InputError("--robot-elbow-margin: must not be negative");

@@ -16,7 +16,7 @@
 #include "ergolift/config/standing_scene.hpp"
 #include "ergolift/platform/drives_config.hpp"
 #include "ergolift/sim/human_motion.hpp"
-#include "ergolift/sim/human_postures.hpp"
+#include "ergolift/sim/posture_at_handles.hpp"
 #include "ergolift/sim/measures.hpp"
 #include "ergolift/sim/robot_computer_link.hpp"
 #include "ergolift/sim/robot_references.hpp"
@@ -98,6 +98,25 @@ struct ClosedLoop {
     }
   };
 
+  // The robot's joints s with its base placed as the controller places its references: the
+  // first robot foot where it is in q_start.
+  static rbd::Configuration<Robot> on_the_start_feet(const rbd::Configuration<Robot>& q_start,
+                                                     const Eigen::VectorXd& s) {
+    int anchor = -1;
+    for (const auto& c : S::contacts)
+      if (anchor < 0 && c.agent == control::Agent::robot && c.kind == control::ContactKind::foot) anchor = c.frame;
+    rbd::Workspace<Robot> ws;
+    rbd::forward_kinematics<Robot>(q_start, ws);
+    const Eigen::Isometry3d X_I_anchor = rbd::frame_pose<Robot>(ws, anchor);
+    rbd::Configuration<Robot> q;
+    q.s = s;
+    rbd::forward_kinematics<Robot>(q, ws);
+    const Eigen::Isometry3d X_IB = X_I_anchor * rbd::frame_pose<Robot>(ws, anchor).inverse();
+    q.p_IB = X_IB.translation();
+    q.R_IB = X_IB.linear();
+    return q;
+  }
+
   // robot_arms, human_arms: the arm joints the standing scenes move (config::StandingScene).
   static SimReport run(const SimOptions& opt, std::vector<SimSample>* log,
                        const std::function<void(double, double, const SimSample&)>& progress,
@@ -112,17 +131,68 @@ struct ClosedLoop {
         throw codegen::InputError(opt.scenario + ": agents." + ir.name + ": " +
                                   std::to_string(ir.n_joints()) +
                                   " joints, the kernels were generated for another count");
-    // The robot's reference postures and the person's low and high postures come from
-    // standing scenes at the configured heights; the world starts from the robot's low scene.
+    // Both agents stand at the box in a standing scene (config::StandingScene): at the low
+    // height, their arms reaching for it, or, when the robot's whole body reaches, at the
+    // height its arms reach standing, from which both agents bend down to the low box
+    // (posture_at_handles.hpp). The box then goes from the low height to the high one:
+    // straight up when the whole body reaches, to the high scene's hands otherwise.
     using Scene = config::StandingScene<S>;
-    const Scene low =
-        Scene::make(scenario, robot_arms, human_arms, opt.robot_heights[0], opt.robot_elbow_margin);
+    const bool whole_body = opt.robot_whole_body;
+    const Scene low = Scene::make(scenario, robot_arms, human_arms,
+                                  whole_body ? opt.robot_stand_height : opt.robot_heights[0], opt.robot_elbow_margin);
     const Scene high =
         Scene::make(scenario, robot_arms, human_arms, opt.robot_heights[1], opt.robot_elbow_margin);
+    Eigen::Vector3d p_box_low = low.inputs.q_object.p_IB, p_box_high = high.inputs.q_object.p_IB;
+    if (whole_body) {
+      p_box_low.z() = opt.robot_heights[0];
+      p_box_high = p_box_low;
+      p_box_high.z() = opt.robot_heights[1];
+    }
+    auto handles = [&](const Eigen::Vector3d& p_box, control::Agent agent) {
+      std::vector<Eigen::Vector3d> p;
+      for (const auto& c : S::contacts)
+        if (c.agent == agent && c.kind == control::ContactKind::grasp)
+          p.push_back(p_box + Eigen::Map<const Eigen::Vector3d>(Object::p_BF[c.object_frame].data()));
+      return p;
+    };
+    // The robot's elbows stay `robot_elbow_margin` inside their limits, as in its scenes.
+    PostureOptions robot_body;
+    for (int j = 0; j < Robot::n_joints; ++j) {
+      robot_body.lower.push_back(Robot::joint_limits[j].lower);
+      robot_body.upper.push_back(Robot::joint_limits[j].upper);
+    }
+    for (const auto& name : robot_arms.elbow) {
+      const int j = config::joint_index<Robot>(name);
+      if (j < 0) continue;
+      robot_body.lower[j] += opt.robot_elbow_margin;
+      robot_body.upper[j] -= opt.robot_elbow_margin;
+    }
+    PostureOptions robot_squat = robot_body, robot_path = robot_body;
+    robot_squat.trunk_weight = opt.robot_squat_trunk_weight;
+    robot_path.trunk_weight = opt.robot_path_trunk_weight;
+    // An agent's posture with the box at p_to, continued from q (the box at p_from) in steps
+    // of at most 5 cm of the box, so that each solve starts near its answer.
+    auto continue_to = [&](auto q, const Eigen::Vector3d& p_from, const Eigen::Vector3d& p_to, control::Agent agent,
+                           const PostureOptions& robot_options) {
+      const int steps = std::max(1, static_cast<int>(std::ceil((p_to - p_from).norm() / 0.05)));
+      for (int k = 1; k <= steps; ++k) {
+        const Eigen::Vector3d p = p_from + (p_to - p_from) * (static_cast<double>(k) / steps);
+        try {
+          q = posture_at_handles<S>(agent, q, handles(p, agent),
+                                    agent == control::Agent::robot ? robot_options : PostureOptions{});
+        } catch (const std::runtime_error& e) {
+          throw std::runtime_error(std::string(e.what()) + ", with the box at height " + std::to_string(p.z()) + " m");
+        }
+      }
+      return q;
+    };
+    const rbd::Configuration<Robot> q_robot_start =
+        whole_body ? continue_to(low.inputs.q_robot, low.inputs.q_object.p_IB, p_box_low, control::Agent::robot, robot_squat)
+                   : low.inputs.q_robot;
     // The person's path: with their hands at the box's handles as the box goes from the low
-    // scene's height to the high one's (human_postures.hpp: squatting, balanced, the feet
-    // where the low scene put them), or between standing scenes at human_heights, the hands
-    // that high wherever the box is.
+    // height to the high one (posture_at_handles.hpp: squatting, balanced, the feet where the
+    // low scene put them), or between standing scenes at human_heights, the hands that high
+    // wherever the box is.
     std::vector<HumanPose> path;
     auto to_pose = [](const rbd::Configuration<Human>& q) {
       HumanPose p;
@@ -132,17 +202,11 @@ struct ClosedLoop {
       return p;
     };
     if (opt.human_at_handles) {
-      auto handles = [&](const Eigen::Vector3d& p_box) {
-        std::vector<Eigen::Vector3d> p;
-        for (const auto& c : S::contacts)
-          if (c.agent == control::Agent::human && c.kind == control::ContactKind::grasp)
-            p.push_back(p_box + Eigen::Map<const Eigen::Vector3d>(Object::p_BF[c.object_frame].data()));
-        return p;
-      };
-      rbd::Configuration<Human> q = low.inputs.q_human;
+      rbd::Configuration<Human> q =
+          continue_to(low.inputs.q_human, low.inputs.q_object.p_IB, p_box_low, control::Agent::human, {});
       for (int k = 0; k < opt.human_path_nodes; ++k) {
         const double w = static_cast<double>(k) / (opt.human_path_nodes - 1);
-        q = human_posture_at<S>(q, handles((1.0 - w) * low.inputs.q_object.p_IB + w * high.inputs.q_object.p_IB));
+        q = human_posture_at<S>(q, handles((1.0 - w) * p_box_low + w * p_box_high, control::Agent::human));
         path.push_back(to_pose(q));
       }
     } else {
@@ -167,15 +231,22 @@ struct ClosedLoop {
     const double duration = opt.duration > 0.0 ? opt.duration : motion->duration();
 
     // The robot's references: for the built-in motions on the box's path
-    // (robot_references.hpp), otherwise the two robot scenes.
+    // (robot_references.hpp), otherwise its postures at the low and the high box.
     const bool built_in = opt.motion == "lift" || opt.motion == "updown";
-    const std::vector<Eigen::VectorXd> postures =
-        opt.references_on_the_box_path && built_in
-            ? robot_references_along_the_box<S>(
-                  low.inputs.q_robot,
-                  [&, along = PathMotion::lift(path)](double w) { return to_configuration(along.on_path(w)); },
-                  RobotReferenceOptions{opt.reference_postures})
-            : std::vector<Eigen::VectorXd>{low.inputs.q_robot.s, high.inputs.q_robot.s};
+    std::vector<Eigen::VectorXd> postures;
+    if (opt.references_on_the_box_path && built_in) {
+      RobotReferenceOptions ro;
+      ro.postures = opt.reference_postures;
+      ro.whole_body = whole_body;
+      ro.body = robot_path;
+      postures = robot_references_along_the_box<S>(
+          q_robot_start,
+          [&, along = PathMotion::lift(path)](double w) { return to_configuration(along.on_path(w)); }, ro);
+    } else {
+      const rbd::Configuration<Robot> q_robot_high =
+          whole_body ? continue_to(q_robot_start, p_box_low, p_box_high, control::Agent::robot, robot_path) : high.inputs.q_robot;
+      postures = {q_robot_start.s, q_robot_high.s};
+    }
     control::ControllerParameters<S> params = config::controller_parameters<S>(scenario, postures);
     if (opt.advancement_gain >= 0.0) params.advancement_gain = opt.advancement_gain;
     const double dt = params.period;
@@ -191,10 +262,10 @@ struct ClosedLoop {
       return X;
     };
     WorldInitialState init;
-    init.p_robot = low.inputs.q_robot.p_IB;
-    init.R_robot = low.inputs.q_robot.R_IB;
-    init.s_robot = low.inputs.q_robot.s;
-    init.p_object = low.inputs.q_object.p_IB;
+    init.p_robot = q_robot_start.p_IB;
+    init.R_robot = q_robot_start.R_IB;
+    init.s_robot = q_robot_start.s;
+    init.p_object = p_box_low;
     init.R_object = low.inputs.q_object.R_IB;
     init.X_I_human_hand = hand_poses();
     WorldOptions wopt;
@@ -286,10 +357,9 @@ struct ClosedLoop {
           }
         return z / n;
       };
-      rep.robot_hand_height[0] = hands_z(low.inputs.q_robot, control::Agent::robot, Robot{});
-      rbd::Configuration<Robot> q_top = low.inputs.q_robot;  // the last reference posture
-      q_top.s = postures.back();
-      rep.robot_hand_height[1] = hands_z(q_top, control::Agent::robot, Robot{});
+      rep.robot_hand_height[0] = hands_z(q_robot_start, control::Agent::robot, Robot{});
+      rep.robot_hand_height[1] =
+          hands_z(on_the_start_feet(q_robot_start, postures.back()), control::Agent::robot, Robot{});
       rep.human_hand_height[0] = hands_z(to_configuration(pose_low), control::Agent::human, Human{});
       rep.human_hand_height[1] = hands_z(to_configuration(pose_high), control::Agent::human, Human{});
     }
@@ -301,6 +371,8 @@ struct ClosedLoop {
     rep.compression_min = rep.compression_min_robot = rep.planned_compression_min =
         rep.cop_margin_min = std::numeric_limits<double>::infinity();
     rep.psi_min = std::numeric_limits<double>::infinity();
+    rep.box_height[0] = std::numeric_limits<double>::infinity();
+    rep.box_height[1] = -rep.box_height[0];
     rep.psi_max = -rep.psi_min;
     int failed_run = 0;
     Eigen::VectorXd w_feet;
@@ -310,7 +382,6 @@ struct ClosedLoop {
     z_reference.reserve(n_ticks);
     z_person.reserve(n_ticks);
     rbd::Workspace<Robot> ws_reference;
-    rbd::Configuration<Robot> q_reference = low.inputs.q_robot;
     auto mean_height = [](const auto& positions) {
       double z = 0.0;
       for (const auto& p : positions) z += p.z();
@@ -401,6 +472,8 @@ struct ClosedLoop {
         rep.position_error[a].max = std::max(rep.position_error[a].max, std::abs(smp.error[a]));
         sum_e2[a] += smp.error[a] * smp.error[a];
       }
+      rep.box_height[0] = std::min(rep.box_height[0], smp.p_object[2]);
+      rep.box_height[1] = std::max(rep.box_height[1], smp.p_object[2]);
       smp.orientation_error = std::asin(std::min(1.0, out->object_orientation_error.norm()));
       rep.orientation_error.max = std::max(rep.orientation_error.max, smp.orientation_error);
       sum_o2 += smp.orientation_error * smp.orientation_error;
@@ -410,8 +483,7 @@ struct ClosedLoop {
         sum_axis2[a] += e * e;
       }
       {
-        q_reference.s = out->s_des;
-        rbd::forward_kinematics<Robot>(q_reference, ws_reference);
+        rbd::forward_kinematics<Robot>(on_the_start_feet(q_robot_start, out->s_des), ws_reference);
         std::vector<Eigen::Vector3d> p_hands;
         for (const auto& c : S::contacts)
           if (c.agent == control::Agent::robot && c.kind == control::ContactKind::grasp)

@@ -4,9 +4,13 @@
 // loop differentiates it numerically (central differences) for ν_H and ν̇_H.
 //
 // Built-in motions: a path of poses from `low` (w = 0) to `high` (w = 1) — the nodes, evenly
-// spaced in w and blended between neighbours — travelled with minimum-jerk timing,
+// spaced in w, interpolated by a cubic spline (Eigen's SplineFitting: every base position
+// coordinate, every joint, and the base orientation's rotation vector from the first
+// node's) — travelled with minimum-jerk timing,
 // w(τ) = 10τ³ − 15τ⁴ + 6τ⁵ on each segment, so velocity and acceleration are zero at every
-// stop:
+// stop. The spline matters: blending neighbouring nodes linearly made the path's velocity
+// jump at every node, and the person's momentum rate spike there (the QP failed at the
+// node crossings of a 0.35 → 0.75 m lift).
 //   lift    hold `low` 1 s, rise to `high` in 3 s, hold 2 s                    (6 s)
 //   updown  hold `low` 1 s, then twice: rise 3 s, hold 1 s, lower 3 s, hold 1 s (17 s)
 // `low` and `high` are the person's postures with the hands at the box's handles at its
@@ -19,6 +23,7 @@
 // (Catmull–Rom slopes); after the last sample the last one is held.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <unsupported/Eigen/Splines>
 #include <string>
 #include <vector>
 
@@ -48,7 +53,7 @@ class PathMotion final : public HumanMotion {
   PathMotion(std::vector<HumanPose> nodes, std::vector<Stop> stops);
   HumanPose at(double t) const override;
   double duration() const override { return stops_.back().time; }
-  // The pose at w on the path (nodes evenly spaced in w, blended between neighbours).
+  // The pose at w on the path (nodes evenly spaced in w, the spline between them).
   HumanPose on_path(double w) const;
 
   static PathMotion lift(std::vector<HumanPose> nodes);
@@ -57,6 +62,9 @@ class PathMotion final : public HumanMotion {
  private:
   std::vector<HumanPose> nodes_;
   std::vector<Stop> stops_;
+  // Coordinates along the path: base position (3), rotation vector from the first node's
+  // orientation (3), joints; one spline per coordinate, over w ∈ [0, 1].
+  std::vector<Eigen::Spline<double, 1>> splines_;
 };
 
 // A recorded file (format above). Throws codegen::InputError naming the file, the line and
@@ -75,8 +83,5 @@ class RecordedMotion final : public HumanMotion {
 };
 
 double minimum_jerk(double tau);  // 0 at τ ≤ 0, 1 at τ ≥ 1
-// The pose a fraction w of the way from a to b (positions and joints linearly, the base's
-// orientation by slerp): the path between neighbouring nodes.
-HumanPose blend(const HumanPose& a, const HumanPose& b, double w);
 
 }  // namespace ergolift::sim

@@ -32,15 +32,30 @@ struct SimOptions {
   double shoe_force_noise = 0.0;    // N, standard deviation per force component
   double shoe_moment_noise = 0.0;   // N m, per moment component
   unsigned seed = 1;
-  // The robot's hand heights (m above the soles) of its standing scenes
-  // (config::StandingScene): the low one, where the world starts with the box at its hands,
-  // and the high one, where the box ends (and the robot's second reference posture, for a
-  // motion file: references_on_the_box_path below). The robot stands straight (no squat),
-  // so the heights are those its arms reach.
-  double robot_heights[2] = {0.60, 0.75};
-  // The person's hands at the box's handles all along (human_postures.hpp: they squat as
+  // The box's heights (m above the soles: the handles' height): where the world starts with
+  // the box at the robot's hands, and where the lift ends (for a motion file: the robot's
+  // second reference posture, references_on_the_box_path below). The paper lifts from 0.35
+  // to 0.75 m.
+  double robot_heights[2] = {0.35, 0.75};
+  // How the robot reaches the box: with its whole body (posture_at_handles.hpp: from a
+  // standing scene at robot_stand_height, the soles where they are, the centre of mass above
+  // them, the legs bending for a low box), or with its arms alone from standing scenes at
+  // robot_heights (config::StandingScene: the box only as low and as high as the arms reach).
+  bool robot_whole_body = true;
+  double robot_stand_height = 0.60;
+  // The robot's whole-body solves weight its trunk (the pelvis's orientation and the torso's
+  // joints) against its other coordinates: `robot_squat_trunk_weight` as it bends down from
+  // its standing scene to the low box (100, as the person's: it squats, its trunk leaning
+  // only once its ankles reach their limits), `robot_path_trunk_weight` along the box's path
+  // from there (1: its pelvis takes its share of the rise, and of the reach near the top,
+  // where the elbows reach their bound). With 100 along the path too, the lift lost a foot
+  // near the top; with 1 on the way down, the robot stooped (knees at 0.27 rad) and lost a
+  // foot at 1.99 s.
+  double robot_squat_trunk_weight = 100.0;
+  double robot_path_trunk_weight = 1.0;
+  // The person's hands at the box's handles all along (posture_at_handles.hpp: they squat as
   // low as that takes, balanced, the feet where the low scene put them), at
-  // human_path_nodes postures as the box goes from the low scene's height to the high one's;
+  // human_path_nodes postures as the box goes from the low height to the high one;
   // or, with human_at_handles false, the person's standing scenes at human_heights, their
   // hands that high above the soles wherever the box is (the welds then keep the offset).
   bool human_at_handles = true;
@@ -117,6 +132,7 @@ struct SimReport {
   int ticks = 0;
   bool failed = false;
   std::string failure;              // why, when failed
+  double box_height[2]{};           // m, the simulated box's lowest and highest height
   AxisStats position_error[3];      // m, x y z
   AxisStats orientation_error;      // rad, the angle between the box and its desired orientation
   AxisStats orientation_axis[3];    // rad, its roll, pitch, yaw parts (sk(R R_desᵀ)ᵛ, world axes)
