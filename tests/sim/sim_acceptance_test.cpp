@@ -148,10 +148,19 @@ TEST(SimAcceptance, TheLiftThroughTheCanStackMatchesTheDirectConnection) {
   const SimReport can = run("lift", -1.0, "memory");
   expect_paper_figures(can);
   // Over the squat lift the feedback one cycle old and the quantised torques give CoP margins
-  // 6.8 mm apart (21.7 mm through the CAN stack, 14.9 mm direct) and compressions 2.7 N apart
-  // (30.8 and 33.6 N).
+  // 8.1 mm apart (40.3 mm through the CAN stack, 32.2 mm direct) and compressions 1.4 N apart
+  // (32.1 and 33.5 N).
   expect_same_measures(can, direct, 0.01, 0.05, 3.5);
   EXPECT_NEAR(can.follow_error_max, direct.follow_error_max, 1e-3);
+}
+
+// And the up-and-down motion (which fell at 8.5 s through the CAN stack while the robot
+// stood with straight legs and its arms alone followed the box).
+TEST(SimAcceptance, TheUpAndDownMotionThroughTheCanStackMatchesTheDirectConnection) {
+  const SimReport direct = run("updown", -1.0, "none");
+  const SimReport can = run("updown", -1.0, "memory");
+  expect_paper_figures(can);
+  expect_same_measures(can, direct, 0.01, 0.05, 3.5);
 }
 
 // The person holds the paper box's handles squatting, balanced, the feet kept.

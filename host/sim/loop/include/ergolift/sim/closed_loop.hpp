@@ -134,8 +134,8 @@ struct ClosedLoop {
     // Both agents stand at the box in a standing scene (config::StandingScene): at the low
     // height, their arms reaching for it, or, when the robot's whole body reaches, at the
     // height its arms reach standing, from which both agents bend down to the low box
-    // (posture_at_handles.hpp). The box then goes from the low height to the high one:
-    // straight up when the whole body reaches, to the high scene's hands otherwise.
+    // (posture_at_handles.hpp). The box then goes in a straight line from the low height to
+    // the high scene's hands.
     using Scene = config::StandingScene<S>;
     const bool whole_body = opt.robot_whole_body;
     const Scene low = Scene::make(scenario, robot_arms, human_arms,
@@ -145,8 +145,14 @@ struct ClosedLoop {
     Eigen::Vector3d p_box_low = low.inputs.q_object.p_IB, p_box_high = high.inputs.q_object.p_IB;
     if (whole_body) {
       p_box_low.z() = opt.robot_heights[0];
+      // The box ends where the robot's arms reach it standing at the high height: as far
+      // ahead of the robot's feet as in the high scene. Straight up from the low box, the
+      // high box came so close that the elbows reached their bound and the robot leaned
+      // back to hold it (CoP margin 14.9 mm against 32.2 mm).
       p_box_high = p_box_low;
       p_box_high.z() = opt.robot_heights[1];
+      p_box_high.x() += (high.inputs.q_object.p_IB.x() - high.inputs.q_robot.p_IB.x()) -
+                        (low.inputs.q_object.p_IB.x() - low.inputs.q_robot.p_IB.x());
     }
     auto handles = [&](const Eigen::Vector3d& p_box, control::Agent agent) {
       std::vector<Eigen::Vector3d> p;
