@@ -1,6 +1,6 @@
 // The closed loop on the reference models of ../shared/reference: iCub 3 with the paper's 22
 // driven joints, the 48-DoF human with 31 driven joints, the authors' box (the controller
-// tests' scenario). The same figures as the paper scenario's (paper_figures.hpp).
+// tests' scenario). The paper scenario's figures (paper_figures.hpp), as far as they hold.
 #include "ergolift/gen/control_reference/controller.hpp"
 // (first: the controller is compiled once, in its own library)
 
@@ -31,24 +31,27 @@ ergolift::config::ArmJoints human_arms() {
   return a;
 }
 
-SimReport run(const std::string& motion) {
-  SimOptions opt;
-  opt.scenario = ERGOLIFT_CONTROL_REFERENCE_SCENARIO;
-  opt.motion = motion;
-  // The person in standing postures, hands 0.90 and 1.00 m above the soles wherever the box
-  // is (iCub's arms are shorter than the paper robot's): with the 48-DoF human squatting to
-  // hold the handles, the up-and-down motion loses a robot foot in its second lowering (at
-  // 13.5 s, a yaw moment building between the robot's feet), where the first passed.
-  opt.human_at_handles = false;
-  // iCub reaches with its arms from standing scenes at 0.60 and 0.75 m.
-  opt.robot_whole_body = false;
-  opt.robot_heights[0] = 0.60;
-  opt.robot_heights[1] = 0.75;
-  opt.human_heights[0] = 0.90;
-  opt.human_heights[1] = 1.00;
+SimReport report(const SimOptions& opt) {
   const SimReport r = Loop::run(opt, nullptr, {}, ergolift::config::find_arm_joints<Loop::Robot>(), human_arms());
   std::printf("%s", ergolift::sim::report_summary(r).c_str());
   return r;
+}
+
+// iCub reaching with its arms alone, standing, from scenes at 0.60 and 0.75 m; the person
+// in standing postures, hands 0.90 and 1.00 m above the soles wherever the box is, the
+// welds keeping the offset (with the 48-DoF human squatting to hold the handles, the
+// up-and-down motion lost a robot foot in its second lowering).
+SimReport run_standing(const std::string& motion) {
+  SimOptions opt;
+  opt.scenario = ERGOLIFT_CONTROL_REFERENCE_SCENARIO;
+  opt.motion = motion;
+  opt.robot_whole_body = false;
+  opt.robot_heights[0] = 0.60;
+  opt.robot_heights[1] = 0.75;
+  opt.human_at_handles = false;
+  opt.human_heights[0] = 0.90;
+  opt.human_heights[1] = 1.00;
+  return report(opt);
 }
 
 // The QP plans these models' grasps at exactly their 20 N bound (sideways handles held by
@@ -61,9 +64,37 @@ TEST(SimReference, TheHumanHoldsTheHandlesSquattingBalancedWithTheFeetKept) {
       scenario, ergolift::config::find_arm_joints<Loop::Robot>(), human_arms());
 }
 
-TEST(SimReference, LiftMeetsThePaperFigures) { ergolift::test::expect_paper_figures(run("lift"), 0.1, -1.0); }
-TEST(SimReference, UpAndDownMeetsThePaperFigures) {
-  ergolift::test::expect_paper_figures(run("updown"), 0.1, -1.0);
+// iCub reaches the authors' box at 0.35 m with its whole body, knees bent, soles kept, balanced.
+TEST(SimReference, TheRobotReachesTheLowBoxWithItsKneesBent) {
+  const auto scenario = ergolift::codegen::load_scenario(ERGOLIFT_CONTROL_REFERENCE_SCENARIO);
+  const double knees = ergolift::test::expect_robot_posture_at_handles<ergolift::gen::control_reference::Scenario>(
+      scenario, ergolift::config::find_arm_joints<Loop::Robot>(), human_arms(), 0.55, 0.35, 0.6);
+  EXPECT_GT(knees, 1.0);
+  std::printf("knees bent %.2f rad in all\n", knees);
+}
+
+TEST(SimReference, StandingLiftMeetsThePaperFigures) {
+  ergolift::test::expect_paper_figures(run_standing("lift"), 0.1, -1.0);
+}
+TEST(SimReference, StandingUpAndDownMeetsThePaperFigures) {
+  ergolift::test::expect_paper_figures(run_standing("updown"), 0.1, -1.0);
+}
+
+// The paper's 0.35 -> 0.75 m lift, iCub squatting with its whole body from a standing scene at
+// 0.55 m, the 48-DoF human squatting to hold the handles, their welds twice as stiff as the
+// default (time constant 5 ms: with 10 ms a vibration between the robot's feet grew from
+// 2.0 s and tipped it at 2.8 s). It completes with every measure but the simulated
+// compression: the QP plans the grasps at their 20 N bound and the soft welds give 19.5 N
+// (host/sim/loop/README.md; the up-and-down motion falls in its first lowering).
+TEST(SimReference, SquatLiftCompletesWithinThePaperFiguresButTheCompression) {
+  SimOptions opt;
+  opt.scenario = ERGOLIFT_CONTROL_REFERENCE_SCENARIO;
+  opt.motion = "lift";
+  opt.robot_stand_height = 0.55;
+  opt.human_weld_timeconst = 0.005;
+  const SimReport r = report(opt);
+  ergolift::test::expect_paper_figures(r, 0.6);
+  EXPECT_GT(r.cop_margin_min, 0.02);
 }
 
 }  // namespace
