@@ -69,7 +69,10 @@ struct SimOptions {
   // The robot's reference postures: `reference_postures` of them on the box's path along the
   // person's motion (robot_references.hpp), or the low and high robot scenes.
   bool references_on_the_box_path = true;
-  int reference_postures = 5;
+  // 17 for the squat lift: each segment's end changes the reference joint velocities at
+  // once, and with 5 the robot's CoP margin dropped to 32 mm at the middle posture (74 mm
+  // with 17, 63 with 9).
+  int reference_postures = 17;
   // Overrides of the scenario's controller parameters (< 0: the scenario's value).
   double advancement_gain = -1.0;
   // World (world.hpp): time constant of the person's grasp welds.
