@@ -23,3 +23,9 @@ target_link_libraries(sim_reference_test PRIVATE ergolift_sim_loop ergolift_cont
 target_compile_definitions(sim_reference_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
   ERGOLIFT_CONTROL_REFERENCE_SCENARIO="${CMAKE_BINARY_DIR}/tests/unit/control/control_reference.yaml")
 gtest_discover_tests(sim_reference_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The sim's reader of the planner's references files, and a hold at a planned posture.
+add_executable(sim_planned_postures_test planned_postures_test.cpp)
+target_link_libraries(sim_planned_postures_test PRIVATE ergolift_sim_loop ergolift_plan_command GTest::gtest_main)
+target_compile_definitions(sim_planned_postures_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
+gtest_discover_tests(sim_planned_postures_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

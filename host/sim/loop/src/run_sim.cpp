@@ -36,6 +36,7 @@ std::string quoted(const std::string& s) {
 
 constexpr const char* kUsage =
     "usage: ergolift-sim [--scenario FILE] [--motion lift|updown|FILE] [--out DIR] [--json]\n"
+    "                    [--references FILE [--planned-subdivisions N]]\n"
     "                    [--duration S] [--shoe-noise N,NM] [--seed K]\n"
     "                    [--robot-heights LOW,HIGH] [--robot-reach whole-body|arms]\n"
     "                    [--robot-stand-height H] [--robot-trunk-weights SQUAT,PATH]\n"
@@ -201,6 +202,13 @@ int run_sim(int argc, char** argv) {
         opt.scenario = value();
       } else if (a == "--motion") {
         opt.motion = value();
+      } else if (a == "--references") {
+        opt.references_in = value();
+      } else if (a == "--planned-subdivisions") {
+        const double n = number(value());
+        if (!(n >= 1 && n <= 31 && n == std::floor(n)))
+          throw codegen::InputError("--planned-subdivisions: must be a whole number from 1 to 31");
+        opt.planned_subdivisions = static_cast<int>(n);
       } else if (a == "--out") {
         out_dir = value();
       } else if (a == "--json") {

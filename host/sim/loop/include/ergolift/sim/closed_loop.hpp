@@ -18,6 +18,7 @@
 #include "ergolift/sim/human_motion.hpp"
 #include "ergolift/sim/posture_at_handles.hpp"
 #include "ergolift/sim/measures.hpp"
+#include "ergolift/sim/planned_postures.hpp"
 #include "ergolift/sim/robot_computer_link.hpp"
 #include "ergolift/sim/robot_references.hpp"
 #include "ergolift/sim/simulation.hpp"
@@ -117,6 +118,63 @@ struct ClosedLoop {
     return q;
   }
 
+  // Between neighbouring planned postures, `subdivisions` − 1 more: each the blend of its
+  // neighbours (joints and base positions linearly, base orientations by slerp, the box on
+  // the line between) moved the least, in the weighted norm, that puts the soles where they
+  // are and the hands at the handles (posture_at_handles.hpp without its balance row: the
+  // planned postures balance with the box's load). A blend alone left the person's hands
+  // 21.6 mm off the robot's reference hands, and the lift failed at 1.8 s.
+  static std::vector<PlannedPosture> refine_planned(const std::vector<PlannedPosture>& planned, int subdivisions) {
+    PostureOptions free;
+    free.balance = false;
+    free.knee_start = 0.0;  // the planned knees as they are
+    free.trunk_weight = 1.0;
+    auto blend_agent = [](const PlannedAgent& a, const PlannedAgent& b, double f) {
+      PlannedAgent c;
+      c.p_IB = (1.0 - f) * a.p_IB + f * b.p_IB;
+      c.R_IB = Eigen::Quaterniond(a.R_IB).slerp(f, Eigen::Quaterniond(b.R_IB)).toRotationMatrix();
+      c.s = (1.0 - f) * a.s + f * b.s;
+      return c;
+    };
+    auto handles = [](const Eigen::Vector3d& p_box, const Eigen::Matrix3d& R_box, control::Agent agent) {
+      std::vector<Eigen::Vector3d> p;
+      for (const auto& c : S::contacts)
+        if (c.agent == agent && c.kind == control::ContactKind::grasp)
+          p.push_back(p_box + R_box * Eigen::Map<const Eigen::Vector3d>(Object::p_BF[c.object_frame].data()));
+      return p;
+    };
+    auto corrected = [&](auto model_tag, const PlannedAgent& a, const PlannedPosture& at, control::Agent agent) {
+      using M = decltype(model_tag);
+      rbd::Configuration<M> q;
+      q.p_IB = a.p_IB;
+      q.R_IB = a.R_IB;
+      q.s = a.s;
+      q = posture_at_handles<S>(agent, q, handles(at.p_box, at.R_box, agent), free);
+      PlannedAgent out;
+      out.p_IB = q.p_IB;
+      out.R_IB = q.R_IB;
+      out.s = q.s;
+      return out;
+    };
+    std::vector<PlannedPosture> out{planned.front()};
+    for (std::size_t k = 0; k + 1 < planned.size(); ++k) {
+      const PlannedPosture& a = planned[k];
+      const PlannedPosture& b = planned[k + 1];
+      for (int i = 1; i < subdivisions; ++i) {
+        const double f = static_cast<double>(i) / subdivisions;
+        PlannedPosture m;
+        m.height = (1.0 - f) * a.height + f * b.height;
+        m.p_box = (1.0 - f) * a.p_box + f * b.p_box;
+        m.R_box = Eigen::Quaterniond(a.R_box).slerp(f, Eigen::Quaterniond(b.R_box)).toRotationMatrix();
+        m.robot = corrected(Robot{}, blend_agent(a.robot, b.robot, f), m, control::Agent::robot);
+        m.human = corrected(Human{}, blend_agent(a.human, b.human, f), m, control::Agent::human);
+        out.push_back(m);
+      }
+      out.push_back(b);
+    }
+    return out;
+  }
+
   // robot_arms, human_arms: the arm joints the standing scenes move (config::StandingScene).
   static SimReport run(const SimOptions& opt, std::vector<SimSample>* log,
                        const std::function<void(double, double, const SimSample&)>& progress,
@@ -192,9 +250,30 @@ struct ClosedLoop {
       }
       return q;
     };
-    const rbd::Configuration<Robot> q_robot_start =
-        whole_body ? continue_to(low.inputs.q_robot, low.inputs.q_object.p_IB, p_box_low, control::Agent::robot, robot_squat)
-                   : low.inputs.q_robot;
+    // A lift from the planner's postures instead (`references_in`): the world starts from the
+    // first, the person's path goes through their postures, the robot's references are its.
+    std::vector<PlannedPosture> planned;
+    if (!opt.references_in.empty()) {
+      planned = read_planned_postures(opt.references_in,
+                                      std::vector<std::string_view>(Robot::joint_names.begin(), Robot::joint_names.end()),
+                                      std::vector<std::string_view>(Human::joint_names.begin(), Human::joint_names.end()));
+      p_box_low = planned.front().p_box;
+      p_box_high = planned.back().p_box;
+      planned = refine_planned(planned, opt.planned_subdivisions);
+      if (planned.size() > static_cast<std::size_t>(control::kMaxPostures))
+        throw codegen::InputError(opt.references_in + ": postures: " + std::to_string(planned.size()) +
+                                  " postures with their subdivisions, the controller takes at most " +
+                                  std::to_string(control::kMaxPostures));
+    }
+    Eigen::Matrix3d R_box_start = planned.empty() ? low.inputs.q_object.R_IB : planned.front().R_box;
+    rbd::Configuration<Robot> q_robot_start = low.inputs.q_robot;
+    if (!planned.empty()) {
+      q_robot_start.p_IB = planned.front().robot.p_IB;
+      q_robot_start.R_IB = planned.front().robot.R_IB;
+      q_robot_start.s = planned.front().robot.s;
+    } else if (whole_body) {
+      q_robot_start = continue_to(low.inputs.q_robot, low.inputs.q_object.p_IB, p_box_low, control::Agent::robot, robot_squat);
+    }
     // The person's path: with their hands at the box's handles as the box goes from the low
     // height to the high one (posture_at_handles.hpp: squatting, balanced, the feet where the
     // low scene put them), or between standing scenes at human_heights, the hands that high
@@ -207,7 +286,15 @@ struct ClosedLoop {
       p.s = q.s;
       return p;
     };
-    if (opt.human_at_handles) {
+    if (!planned.empty()) {
+      for (const PlannedPosture& pp : planned) {
+        HumanPose pose;
+        pose.p_IB = pp.human.p_IB;
+        pose.R_IB = pp.human.R_IB;
+        pose.s = pp.human.s;
+        path.push_back(pose);
+      }
+    } else if (opt.human_at_handles) {
       rbd::Configuration<Human> q =
           continue_to(low.inputs.q_human, low.inputs.q_object.p_IB, p_box_low, control::Agent::human, {});
       for (int k = 0; k < opt.human_path_nodes; ++k) {
@@ -240,7 +327,9 @@ struct ClosedLoop {
     // (robot_references.hpp), otherwise its postures at the low and the high box.
     const bool built_in = opt.motion == "lift" || opt.motion == "updown";
     std::vector<Eigen::VectorXd> postures;
-    if (opt.references_on_the_box_path && built_in) {
+    if (!planned.empty()) {
+      for (const PlannedPosture& pp : planned) postures.push_back(pp.robot.s);
+    } else if (opt.references_on_the_box_path && built_in) {
       RobotReferenceOptions ro;
       ro.postures = opt.reference_postures;
       ro.whole_body = whole_body;
@@ -272,7 +361,7 @@ struct ClosedLoop {
     init.R_robot = q_robot_start.R_IB;
     init.s_robot = q_robot_start.s;
     init.p_object = p_box_low;
-    init.R_object = low.inputs.q_object.R_IB;
+    init.R_object = R_box_start;
     init.X_I_human_hand = hand_poses();
     WorldOptions wopt;
     wopt.timestep = dt;

@@ -35,6 +35,10 @@ struct PostureOptions {
   double tolerance = 1e-7;     // m, rad: the largest residual accepted
   double max_step = 0.05;      // rad (m for the base) per iteration
   double knee_start = 0.3;     // rad
+  // The centre of mass above the soles' centre. Off, the posture is the one nearest the start
+  // (in the weighted norm) with the soles and the hands where they must be: for postures
+  // between two planned ones, whose balance comes with the box's load.
+  bool balance = true;
   // Joint bounds narrower than the model's limits (for example elbows kept off straight);
   // empty: the model's limits.
   std::vector<double> lower, upper;
@@ -95,7 +99,7 @@ rbd::Configuration<Model> posture_at_handles(control::Agent agent, rbd::Configur
     if (std::abs(q.s(j)) >= opt.knee_start) continue;
     q.s(j) = upper(j) >= opt.knee_start ? opt.knee_start : std::max(lower(j), -opt.knee_start);
   }
-  const int rows = 6 * static_cast<int>(feet.size()) + 3 * static_cast<int>(grips.size()) + 2;
+  const int rows = 6 * static_cast<int>(feet.size()) + 3 * static_cast<int>(grips.size()) + (opt.balance ? 2 : 0);
   Eigen::MatrixXd T(rows, nv);
   Eigen::VectorXd e(rows);
   double residual = 0.0;
@@ -117,9 +121,11 @@ rbd::Configuration<Model> posture_at_handles(control::Agent agent, rbd::Configur
       e.segment<3>(r) = hands[k] - rbd::frame_position<Model>(ws, grips[k]);
       r += 3;
     }
-    rbd::centroidal_momentum_matrix<Model>(ws, A_G);
-    T.middleRows(r, 2) = A_G.template topRows<2>() / Model::total_mass;
-    e.segment<2>(r) = support - rbd::center_of_mass<Model>(ws).template head<2>();
+    if (opt.balance) {
+      rbd::centroidal_momentum_matrix<Model>(ws, A_G);
+      T.middleRows(r, 2) = A_G.template topRows<2>() / Model::total_mass;
+      e.segment<2>(r) = support - rbd::center_of_mass<Model>(ws).template head<2>();
+    }
     residual = e.cwiseAbs().maxCoeff();
     if (residual < 1e-10) break;
     Eigen::Matrix<double, nv, 1> free_weight = inverse_weight, step;
