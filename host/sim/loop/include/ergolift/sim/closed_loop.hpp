@@ -136,20 +136,13 @@ struct ClosedLoop {
       c.s = (1.0 - f) * a.s + f * b.s;
       return c;
     };
-    auto handles = [](const Eigen::Vector3d& p_box, const Eigen::Matrix3d& R_box, control::Agent agent) {
-      std::vector<Eigen::Vector3d> p;
-      for (const auto& c : S::contacts)
-        if (c.agent == agent && c.kind == control::ContactKind::grasp)
-          p.push_back(p_box + R_box * Eigen::Map<const Eigen::Vector3d>(Object::p_BF[c.object_frame].data()));
-      return p;
-    };
     auto corrected = [&](auto model_tag, const PlannedAgent& a, const PlannedPosture& at, control::Agent agent) {
       using M = decltype(model_tag);
       rbd::Configuration<M> q;
       q.p_IB = a.p_IB;
       q.R_IB = a.R_IB;
       q.s = a.s;
-      q = posture_at_handles<S>(agent, q, handles(at.p_box, at.R_box, agent), free);
+      q = posture_at_handles<S>(agent, q, handle_positions<S>(agent, at.p_box, at.R_box), free);
       PlannedAgent out;
       out.p_IB = q.p_IB;
       out.R_IB = q.R_IB;
@@ -213,11 +206,7 @@ struct ClosedLoop {
                         (low.inputs.q_object.p_IB.x() - low.inputs.q_robot.p_IB.x());
     }
     auto handles = [&](const Eigen::Vector3d& p_box, control::Agent agent) {
-      std::vector<Eigen::Vector3d> p;
-      for (const auto& c : S::contacts)
-        if (c.agent == agent && c.kind == control::ContactKind::grasp)
-          p.push_back(p_box + Eigen::Map<const Eigen::Vector3d>(Object::p_BF[c.object_frame].data()));
-      return p;
+      return handle_positions<S>(agent, p_box, low.inputs.q_object.R_IB);
     };
     // The robot's elbows stay `robot_elbow_margin` inside their limits, as in its scenes.
     PostureOptions robot_body;

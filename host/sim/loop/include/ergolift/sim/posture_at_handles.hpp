@@ -44,6 +44,18 @@ struct PostureOptions {
   std::vector<double> lower, upper;
 };
 
+// Where an agent's hands hold the box at pose (p_box, R_box): its grasp contacts' handles,
+// in S's order.
+template <class S>
+std::vector<Eigen::Vector3d> handle_positions(control::Agent agent, const Eigen::Vector3d& p_box,
+                                              const Eigen::Matrix3d& R_box) {
+  std::vector<Eigen::Vector3d> p;
+  for (const auto& c : S::contacts)
+    if (c.agent == agent && c.kind == control::ContactKind::grasp)
+      p.push_back(p_box + R_box * Eigen::Map<const Eigen::Vector3d>(S::Object::p_BF[c.object_frame].data()));
+  return p;
+}
+
 // Model: the agent's generated model (S::Robot or S::Human); q: its starting posture (feet
 // on the floor); hands: the handles' positions, in the order of the agent's grasp contacts
 // in S. Returns the posture; throws std::runtime_error naming the residual when the tasks
