@@ -2,7 +2,9 @@
 //   bench_planner [--heights N] [--json] [benchmark options]
 // Cases: one posture from the nominal start (cold), one posture warm-started from the
 // neighbouring height of an N-height sweep over [0.35, 0.75] m (warm), the whole sweep, and
-// one evaluation of every value and gradient. Counters: CPU time per posture (cpu_ms), the
+// one evaluation of every value and gradient. The solving cases run twice: with the reduced
+// problem first (`reduced:1`, the default planner) and with the full problem alone
+// (`reduced:0`, PlannerSettings::reduced = false), the peer for the ratio. Counters: CPU time per posture (cpu_ms), the
 // costs, the worst constraint residual (checked outside NLopt), evaluations and failures.
 // --json is --benchmark_format=json.
 #include <benchmark/benchmark.h>
@@ -21,10 +23,12 @@ namespace {
 using Planner = ergolift::planner::PosturePlanner<ergolift::gen::paper::Scenario>;
 int g_heights = 10;
 
-Planner make_planner() {
+Planner make_planner(bool reduced = true) {
+  ergolift::planner::PlannerSettings settings;
+  settings.reduced = reduced;
   return Planner(ergolift::codegen::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) +
                                                   "/models/scenarios/paper.yaml"),
-                 ergolift::planner::PlannerSettings{});
+                 settings);
 }
 
 std::vector<double> heights() {
@@ -60,7 +64,7 @@ struct Tally {
 };
 
 void BM_ColdPosture(benchmark::State& state) {
-  Planner planner = make_planner();
+  Planner planner = make_planner(state.range(1) != 0);
   const double h = 0.35 + 0.4 * static_cast<double>(state.range(0)) / 100.0;
   Tally t;
   for (auto _ : state) {
@@ -70,10 +74,14 @@ void BM_ColdPosture(benchmark::State& state) {
   }
   t.report(state);
 }
-BENCHMARK(BM_ColdPosture)->Arg(0)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_ColdPosture)
+    ->ArgNames({"height_pct", "reduced"})
+    ->ArgsProduct({{0, 50, 100}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 
 void BM_WarmPosture(benchmark::State& state) {
-  Planner planner = make_planner();
+  Planner planner = make_planner(state.range(0) != 0);
   const std::vector<double> h = heights();
   // The sweep's solutions as warm starts: height k + 1 from the solution at height k.
   std::vector<Eigen::VectorXd> starts;
@@ -89,10 +97,10 @@ void BM_WarmPosture(benchmark::State& state) {
   }
   t.report(state);
 }
-BENCHMARK(BM_WarmPosture)->Unit(benchmark::kMillisecond)->Iterations(9);
+BENCHMARK(BM_WarmPosture)->ArgName("reduced")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(9);
 
 void BM_Sweep(benchmark::State& state) {
-  Planner planner = make_planner();
+  Planner planner = make_planner(state.range(0) != 0);
   const std::vector<double> h = heights();
   Tally t;
   double cpu = 0.0;
@@ -106,7 +114,7 @@ void BM_Sweep(benchmark::State& state) {
   state.counters["cpu_ms"] = 1e3 * cpu / static_cast<double>(state.iterations());
   state.counters["heights"] = g_heights;
 }
-BENCHMARK(BM_Sweep)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_Sweep)->ArgName("reduced")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 void BM_Evaluate(benchmark::State& state) {
   Planner planner = make_planner();

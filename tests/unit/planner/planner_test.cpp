@@ -158,6 +158,33 @@ TEST(PlannerGradients, PaperCostAndEqualitiesMatchCentralDifferences) {
   expect_exact_gradients(planner, 1);
 }
 
+// The reduced problem's cost is the optimal value of the static wrench QP at each posture;
+// its gradient comes from the QP's multipliers (envelope theorem). Checked against central
+// differences of that optimal value at a planned posture, where the agents are in equilibrium
+// and the QP's active cone and effort rows do not change within the difference step.
+template <class S>
+void expect_exact_reduced_gradient(PosturePlanner<S>& planner, const Posture& p) {
+  planner.set_height(p.result.height);
+  const Eigen::VectorXd& x = p.result.x;
+  const double f = planner.reduced_cost(x);
+  ASSERT_TRUE(std::isfinite(f));
+  // The planner's cost at its own wrenches, up to the QP's Tikhonov term (1e-6 here).
+  EXPECT_NEAR(f, planner.cost(x), 1e-5 * f);
+  const Eigen::VectorXd grad = planner.reduced_gradient();
+  const double h = 1e-6;
+  double worst = 0.0;
+  for (int k = 0; k < grad.size(); ++k) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp(k) += h;
+    xm(k) -= h;
+    const double fd = (planner.reduced_cost(xp) - planner.reduced_cost(xm)) / (2 * h);
+    worst = std::max(worst, std::abs(fd - grad(k)) / (1.0 + std::abs(grad(k))));
+  }
+  std::printf("height %.2f m: reduced gradient |%.3g| against central differences: %.2g\n",
+              p.result.height, grad.cwiseAbs().maxCoeff(), worst);
+  EXPECT_LT(worst, 1e-5);
+}
+
 // A short sweep on the paper scenario, shared by the tests below (solved once).
 struct PaperSweep {
   codegen::Scenario scenario = paper_scenario();
@@ -174,6 +201,7 @@ TEST(PlannerPaper, EveryPostureSatisfiesItsConstraints) {
   ASSERT_EQ(s.postures.size(), 3u);
   for (const Posture& p : s.postures) {
     EXPECT_TRUE(p.result.feasible) << p.result.message;
+    EXPECT_EQ(p.result.stage, "reduced");  // not a fallback to the full problem
     s.planner.set_height(p.result.height);
     std::string what;
     EXPECT_LE(independent_residual(s.planner, s.scenario, p, &what), 1e-6)
@@ -218,6 +246,11 @@ double holding_alone_torque_norm(const codegen::Scenario& sc, const Posture& p) 
   Q -= feet[0].transpose() * w_feet.head<6>() + feet[1].transpose() * w_feet.tail<6>();
   EXPECT_LT(Q.head<6>().norm(), 1e-6);
   return Q.tail<M::n_joints>().norm();
+}
+
+TEST(PlannerPaper, ReducedGradientMatchesCentralDifferences) {
+  auto& s = paper_sweep();
+  for (const Posture& p : s.postures) expect_exact_reduced_gradient(s.planner, p);
 }
 
 TEST(PlannerPaper, OptimisesThePersonsTorques) {
@@ -349,6 +382,8 @@ TEST(PlannerReference, GradientsAndPosturesSatisfyTheirConstraints) {
   ASSERT_EQ(postures.size(), 2u);
   for (const Posture& p : postures) {
     ASSERT_TRUE(p.result.feasible) << p.result.message;
+    std::printf("height %.2f m: %s, cost %.1f\n", p.result.height, p.result.stage.c_str(), p.result.cost);
+    expect_exact_reduced_gradient(planner, p);
     planner.set_height(p.result.height);
     std::string what;
     EXPECT_LE(independent_residual(planner, sc, p, &what), 1e-6)

@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@
 #include "ergolift/control/contact_cone.hpp"
 #include "ergolift/control/topology.hpp"
 #include "ergolift/planner/static_agent.hpp"
+#include "ergolift/planner/static_wrench_qp.hpp"
 #include "ergolift/rbd/center_of_mass.hpp"
 
 namespace ergolift::planner {
@@ -50,6 +52,9 @@ struct PlannerSettings {
   // start however far it got (the cold posture at 0.35 m: cost 368 075 returned against
   // 16 969 reached). The projection afterwards brings the answer to `tolerance`.
   double nlopt_constraint_tolerance = 1e-7;
+  // SLSQP over the postures alone first, the wrenches from the static wrench QP at each
+  // posture (the reduced problem); the full problem only when that does not end feasible.
+  bool reduced = true;
 };
 
 // Where the worst constraint is and by how much.
@@ -86,8 +91,13 @@ class PosturePlanner {
   static constexpr int nxR = AR::nx, nxH = AH::nx;
   static constexpr int ixH = nxR, ixW = nxR + nxH;
   static constexpr int nx = nxR + nxH + 6 * nc;
+  static constexpr int ny = nxR + nxH;  // the postures: the reduced problem's variables
+  static constexpr int nw = 6 * nc;
   static constexpr double w_scale = 100.0;  // N per wrench variable
   static constexpr double cost_scale = 1e-3;
+  // The equalities end with the static equilibrium of robot, human and box (6 rows each); the
+  // rows before them are the poses of feet and hands.
+  static constexpr int kEquilibriumRows = 18;
 
   PosturePlanner(const codegen::Scenario& scenario, const PlannerSettings& settings)
       : settings_(settings), gravity_(scenario.gravity) {
@@ -124,6 +134,11 @@ class PosturePlanner {
         (std::string(key).find("robot") != std::string::npos ? settings_.torque_weight_robot
                                                              : settings_.torque_weight_human) = v;
       }
+    std::vector<int> fixed;
+    for (int i = 0; i < nc; ++i)
+      if (point_hold_[i])
+        for (int k = 3; k < 6; ++k) fixed.push_back(6 * i + k);
+    wrench_qp_.resize(nw, kEquilibriumRows, fixed, 19 * nc + 2 * n_torques);
     place(0.5);
   }
 
@@ -269,6 +284,13 @@ class PosturePlanner {
   const Eigen::MatrixXd& equality_jacobian() const { return Jeq_; }
   const Eigen::VectorXd& equality_values() const { return ceq_; }
   void evaluate_at(const Eigen::VectorXd& x) { evaluate(x.data()); }
+  // The reduced problem's cost at the posture x.head(ny), with the wrenches of the static
+  // wrench QP, and its gradient (for the finite-difference test); NaN without equilibrium.
+  double reduced_cost(const Eigen::VectorXd& x) {
+    if (!has_equilibrium(x)) return std::numeric_limits<double>::quiet_NaN();
+    return cost_reduced_;
+  }
+  const Eigen::Matrix<double, ny, 1>& reduced_gradient() const { return grad_reduced_; }
   void set_height(double h) { place(h); }
 
  private:
@@ -368,6 +390,7 @@ class PosturePlanner {
       for (int k = 0; k < 6; ++k)
         eq_rows_.push_back({std::string(agent) + " static equilibrium " + parts[k], units[k], w_scale});
     const int m = static_cast<int>(eq_rows_.size());
+    n_pose_rows_ = m - kEquilibriumRows;
     ceq_.resize(m);
     Jeq_.resize(m, nx);
     cin_.resize(19 * nc + 2 * n_torques);
@@ -379,6 +402,8 @@ class PosturePlanner {
       Jin_.block(19 * i, ixW + 6 * i, 19, 6) = C;
     }
     cached_ = false;
+    reduced_cached_ = false;
+    wrench_qp_.forget_warm_start();
   }
 
   // All values and gradients at x (cached on x).
@@ -555,26 +580,30 @@ class PosturePlanner {
   // minimum-norm steps within the bounds: a variable that the step would push through its
   // bound (and every fixed one, such as a point hold's moment) is held, and the step is
   // recomputed on the others, so that clamping does not undo the projection.
-  void project(Eigen::VectorXd& x) {
+  // With `poses_only`, onto the poses of feet and hands alone, moving the postures alone: the
+  // reduced problem's feasibility stage.
+  void project(Eigen::VectorXd& x, bool poses_only = false) {
     std::vector<double> lb, ub;
     bounds(lb, ub);
     for (int it = 0; it < 8; ++it) {
       evaluate(x.data());
-      if (worst_scaled(x) < 1e-11) return;
+      const double worst = poses_only ? ceq_.head(n_pose_rows_).cwiseAbs().maxCoeff() : worst_scaled(x);
+      if (worst < 1e-11) return;
       std::vector<int> active;
-      for (int k = 0; k < cin_.size(); ++k)
+      for (int k = 0; k < cin_.size() && !poses_only; ++k)
         if (cin_(k) > -1e-9) active.push_back(k);
-      const int m = static_cast<int>(ceq_.size() + active.size());
+      const int n_eq = poses_only ? n_pose_rows_ : static_cast<int>(ceq_.size());
+      const int m = static_cast<int>(n_eq + active.size());
       Eigen::MatrixXd A(m, nx);
       Eigen::VectorXd b(m);
-      A.topRows(ceq_.size()) = Jeq_;
-      b.head(ceq_.size()) = ceq_;
+      A.topRows(n_eq) = Jeq_.topRows(n_eq);
+      b.head(n_eq) = ceq_.head(n_eq);
       for (std::size_t a = 0; a < active.size(); ++a) {
-        A.row(ceq_.size() + a) = Jin_.row(active[a]);
-        b(ceq_.size() + a) = cin_(active[a]) + 1e-10;  // onto the bound, just inside
+        A.row(n_eq + a) = Jin_.row(active[a]);
+        b(n_eq + a) = cin_(active[a]) + 1e-10;  // onto the bound, just inside
       }
       for (int k = 0; k < nx; ++k)
-        if (lb[k] == ub[k]) A.col(k).setZero();
+        if (lb[k] == ub[k] || (poses_only && k >= ny)) A.col(k).setZero();
       Eigen::VectorXd step;
       for (int pass = 0; pass < 2; ++pass) {
         const Eigen::MatrixXd AAt = A * A.transpose() + 1e-14 * Eigen::MatrixXd::Identity(m, m);
@@ -631,9 +660,140 @@ class PosturePlanner {
     return res > 0 || res == NLOPT_MAXEVAL_REACHED || res == NLOPT_ROUNDOFF_LIMITED;
   }
 
+  // ---- The reduced problem: the postures alone ------------------------------------------------
+  // Its variables are the postures y = x.head(ny); its equalities the poses of feet and hands;
+  // its cost the optimal value of the static wrench QP at y (static_wrench_qp.hpp), which
+  // carries the equilibrium, the cones and the effort limits. SLSQP's subproblem then has 65
+  // variables and no inequality rows instead of 113 and 254 (the reference models).
+  // A posture where no wrench holds the agents (the QP infeasible) gets a cost far above any
+  // optimum and no slope, so that SLSQP's line search steps back from it.
+  static constexpr double kNoEquilibriumCost = 1e12;
+
+  void evaluate_reduced(const double* yp) {
+    Eigen::Map<const Eigen::Matrix<double, ny, 1>> y(yp);
+    if (reduced_cached_ && y == y_cache_) return;
+    reduced_cached_ = true;
+    y_cache_ = y;
+    Eigen::VectorXd x(nx);
+    x << y, w_reduced_;
+    evaluate(x.data());
+    wrench_hessian(H_w_);
+    const qp::QpStatus status = wrench_qp_.solve(
+        H_w_, grad_.tail(nw), Jeq_.block(n_pose_rows_, ixW, kEquilibriumRows, nw),
+        ceq_.segment(n_pose_rows_, kEquilibriumRows), Jin_.rightCols(nw), cin_, w_reduced_);
+    reduced_equilibrium_ = status == qp::QpStatus::optimal;
+    if (!reduced_equilibrium_) {
+      cost_reduced_ = kNoEquilibriumCost;
+      grad_reduced_.setZero();
+      return;
+    }
+    w_reduced_ = wrench_qp_.w();
+    x.tail(nw) = w_reduced_;
+    evaluate(x.data());
+    cost_reduced_ = cost_ + wrench_qp_.regularization_value();
+    grad_reduced_ = grad_.head(ny) +
+                    Jeq_.block(n_pose_rows_, 0, kEquilibriumRows, ny).transpose() * wrench_qp_.y_eq() +
+                    Jin_.leftCols(ny).transpose() * wrench_qp_.y_in();
+  }
+
+  // The Hessian of the cost in the (scaled) wrench variables at the current posture: the
+  // torques are tau_a = g_a - sum_i J_i,jointsᵀ w_i w_scale for the contacts i of agent a.
+  void wrench_hessian(Eigen::Matrix<double, nw, nw>& H) const {
+    H.setZero();
+    auto agent_block = [&](const auto& agent, control::Agent who, double weight) {
+      using A = std::decay_t<decltype(agent)>;
+      for (int i = 0; i < nc; ++i) {
+        if (S::contacts[i].agent != who) continue;
+        const auto Ji = agent.J_contact[agent_index_[i]].template rightCols<A::n>();
+        for (int k = 0; k < nc; ++k) {
+          if (S::contacts[k].agent != who) continue;
+          const auto Jk = agent.J_contact[agent_index_[k]].template rightCols<A::n>();
+          H.template block<6, 6>(6 * i, 6 * k).noalias() =
+              (cost_scale * weight * w_scale * w_scale) * Ji * Jk.transpose();
+        }
+      }
+    };
+    agent_block(robot_, control::Agent::robot, settings_.torque_weight_robot);
+    agent_block(human_, control::Agent::human, settings_.torque_weight_human);
+  }
+
+  static double f_cost_reduced(unsigned, const double* y, double* g, void* data) {
+    auto* self = static_cast<PosturePlanner*>(data);
+    self->evaluate_reduced(y);
+    if (g) Eigen::Map<Eigen::Matrix<double, ny, 1>>{g} = self->grad_reduced_;
+    return self->cost_reduced_;
+  }
+  static void f_eq_reduced(unsigned m, double* res, unsigned, const double* y, double* g,
+                           void* data) {
+    auto* self = static_cast<PosturePlanner*>(data);
+    self->evaluate_reduced(y);  // the pose rows do not depend on the wrenches
+    Eigen::Map<Eigen::VectorXd>(res, m) = self->ceq_.head(m);
+    if (g)
+      Eigen::Map<Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(g, m, ny) =
+          self->Jeq_.topLeftCorner(m, ny);
+  }
+
+  bool has_equilibrium(const Eigen::VectorXd& x) {
+    w_reduced_ = x.tail(nw);
+    reduced_cached_ = false;
+    wrench_qp_.forget_warm_start();
+    evaluate_reduced(x.data());
+    return reduced_equilibrium_;
+  }
+
+  // SLSQP on the reduced problem from x's posture (its wrenches seed the QP); x gets the
+  // answer with its optimal wrenches. False when the QP has no equilibrium at the answer.
+  bool run_reduced(Eigen::VectorXd& x) {
+    w_reduced_ = x.tail(nw);
+    reduced_cached_ = false;
+    wrench_qp_.forget_warm_start();
+    nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, ny);
+    std::vector<double> lb, ub;
+    bounds(lb, ub);
+    lb.resize(ny);
+    ub.resize(ny);
+    nlopt_set_lower_bounds(opt, lb.data());
+    nlopt_set_upper_bounds(opt, ub.data());
+    nlopt_set_maxeval(opt, settings_.max_evaluations);
+    nlopt_set_min_objective(opt, &f_cost_reduced, this);
+    const std::vector<double> teq(n_pose_rows_, settings_.nlopt_constraint_tolerance);
+    nlopt_add_equality_mconstraint(opt, n_pose_rows_, &f_eq_reduced, this, teq.data());
+    nlopt_set_ftol_rel(opt, 1e-10);
+    nlopt_set_xtol_rel(opt, 1e-9);
+    std::vector<double> yv(x.data(), x.data() + ny);
+    for (int k = 0; k < ny; ++k) yv[k] = std::clamp(yv[k], lb[k], ub[k]);
+    double f = 0.0;
+    nlopt_optimize(opt, yv.data(), &f);
+    nlopt_destroy(opt);
+    evaluate_reduced(yv.data());
+    x.head(ny) = Eigen::Map<const Eigen::Matrix<double, ny, 1>>(yv.data());
+    x.tail(nw) = w_reduced_;
+    return reduced_equilibrium_;
+  }
+
   bool run_stages(Eigen::VectorXd& x, PostureResult& r) {
-    const double tol = settings_.tolerance / w_scale;  // scaled rows: the strictest unit
-    // Feasibility first, unless the start already is feasible.
+    // The reduced problem: its feasibility stage places the feet and hands (the wrench QP
+    // then finds the equilibrium, or says there is none), then SLSQP.
+    if (settings_.reduced) {
+      Eigen::VectorXd x_reduced = x;
+      project(x_reduced, true);
+      // Where the wrench QP has no equilibrium there (a cold start: the nominal posture), the
+      // full problem's feasibility stage gives the start.
+      if (!has_equilibrium(x_reduced)) {
+        x_reduced = x;
+        run_nlopt(NLOPT_LD_LBFGS, x_reduced, true);
+        project(x_reduced);
+      }
+      if (run_reduced(x_reduced)) {
+        project(x_reduced);
+        if (check(x_reduced).value <= settings_.tolerance) {
+          x = x_reduced;
+          r.stage = "reduced";
+          return true;
+        }
+      }
+    }
+    // The full problem. Feasibility first, unless the start already is feasible.
     if (worst_scaled(x) > 1e-8) {
       run_nlopt(NLOPT_LD_LBFGS, x, true);
       project(x);
@@ -657,7 +817,6 @@ class PosturePlanner {
     // Report the less infeasible of the two.
     x = worst_scaled(x_aug) < worst_scaled(x_slsqp) ? x_aug : x_slsqp;
     r.stage = "none";
-    (void)tol;
     return false;
   }
 
@@ -689,6 +848,13 @@ class PosturePlanner {
 
   bool cached_ = false;
   Eigen::VectorXd x_cache_;
+  int n_pose_rows_ = 0;
+  StaticWrenchQp wrench_qp_;
+  bool reduced_cached_ = false, reduced_equilibrium_ = false;
+  Eigen::Matrix<double, ny, 1> y_cache_, grad_reduced_;
+  Eigen::VectorXd w_reduced_;
+  Eigen::Matrix<double, nw, nw> H_w_;
+  double cost_reduced_ = 0.0;
   int evaluations_ = 0;
   typename AR::Vel QR_;
   typename AH::Vel QH_;
