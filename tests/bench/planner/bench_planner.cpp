@@ -1,7 +1,8 @@
 // bench_planner: the posture planner on the paper scenario.
 //   bench_planner [--heights N] [--json] [benchmark options]
 // Cases: one posture from the nominal start (cold), one posture warm-started from the
-// neighbouring height of an N-height sweep over [0.35, 0.75] m (warm), the whole sweep, and
+// neighbouring height of an N-height sweep over [0.35, 0.75] m (warm), the whole sweep (each
+// height from warm and cold starts, or `continuation:1` from warm starts alone), and
 // one evaluation of every value and gradient. The solving cases run twice: with the reduced
 // problem first (`reduced:1`, the default planner) and with the full problem alone
 // (`reduced:0`, PlannerSettings::reduced = false), the peer for the ratio. Counters: CPU time per posture (cpu_ms), the
@@ -9,6 +10,7 @@
 // --json is --benchmark_format=json.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
@@ -46,8 +48,10 @@ double cpu_seconds() {
 
 struct Tally {
   double cpu = 0, cost = 0, residual = 0, evaluations = 0, failures = 0, n = 0;
+  std::vector<double> cpu_each;
   void add(const ergolift::planner::PostureResult& r, double cpu_s) {
     cpu += cpu_s;
+    cpu_each.push_back(cpu_s);
     cost += r.cost;
     residual = std::max(residual, r.residual.value);
     evaluations += r.evaluations;
@@ -56,6 +60,10 @@ struct Tally {
   }
   void report(benchmark::State& state) const {
     state.counters["cpu_ms"] = 1e3 * cpu / n;
+    std::vector<double> sorted = cpu_each;
+    std::sort(sorted.begin(), sorted.end());
+    state.counters["cpu_ms_median"] = 1e3 * sorted[sorted.size() / 2];
+    state.counters["cpu_ms_max"] = 1e3 * sorted.back();
     state.counters["cost_mean"] = cost / n;
     state.counters["residual_max"] = residual;
     state.counters["evaluations_mean"] = evaluations / n;
@@ -101,20 +109,31 @@ BENCHMARK(BM_WarmPosture)->ArgName("reduced")->Arg(1)->Arg(0)->Unit(benchmark::k
 
 void BM_Sweep(benchmark::State& state) {
   Planner planner = make_planner(state.range(0) != 0);
+  const auto start = state.range(1) ? ergolift::planner::SweepStart::continuation
+                                    : ergolift::planner::SweepStart::warm_and_cold;
   const std::vector<double> h = heights();
-  Tally t;
-  double cpu = 0.0;
+  Tally t;  // its CPU counters per sweep, its other counters per posture
+  std::vector<double> sweep_cpu;
   for (auto _ : state) {
     const double c0 = cpu_seconds();
-    const auto postures = ergolift::planner::sweep(planner, h);
-    cpu += cpu_seconds() - c0;
+    const auto postures = ergolift::planner::sweep(planner, h, {}, start);
+    sweep_cpu.push_back(cpu_seconds() - c0);
     for (const auto& p : postures) t.add(p.result, 0.0);
   }
+  t.cpu_each = sweep_cpu;
   t.report(state);
-  state.counters["cpu_ms"] = 1e3 * cpu / static_cast<double>(state.iterations());
+  double cpu = 0.0;
+  for (double c : sweep_cpu) cpu += c;
+  state.counters["cpu_ms"] = 1e3 * cpu / static_cast<double>(sweep_cpu.size());
   state.counters["heights"] = g_heights;
 }
-BENCHMARK(BM_Sweep)->ArgName("reduced")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_Sweep)
+    ->ArgNames({"reduced", "continuation"})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({0, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 void BM_Evaluate(benchmark::State& state) {
   Planner planner = make_planner();

@@ -290,6 +290,45 @@ TEST(PlannerPaper, OptimisesThePersonsTorques) {
 // the posture from there, not hand back its feasible start. (NLopt returns the best point
 // within its constraint tolerance; with one tighter than SLSQP's iterates reach, that was the
 // start, and the cold posture at 0.35 m cost 368 075 against 16 969 once optimised.)
+// Largest change of any joint (both agents) between neighbouring postures of a sweep.
+double largest_joint_step(const std::vector<Posture>& postures) {
+  double step = 0.0;
+  for (std::size_t k = 1; k < postures.size(); ++k)
+    for (auto s : {&Posture::s_robot, &Posture::s_human})
+      for (std::size_t j = 0; j < (postures[k].*s).size(); ++j)
+        step = std::max(step, std::abs((postures[k].*s)[j] - (postures[k - 1].*s)[j]));
+  return step;
+}
+
+// The continuation sweep follows one branch of optima: every posture meets its constraints,
+// and neighbouring postures differ less than in the warm-and-cold sweep, which changes branch
+// at the top (the paper scenario: 0.84 against 2.76 rad; the arms still wander along flat
+// directions of the cost), at a higher cost where the other sweep found a cheaper branch.
+TEST(PlannerPaper, ContinuationSweepStaysOnOneBranch) {
+  const codegen::Scenario sc = paper_scenario();
+  PosturePlanner<Paper> planner(sc, PlannerSettings{});
+  std::vector<double> heights;
+  for (int k = 0; k < 10; ++k) heights.push_back(0.35 + 0.4 * k / 9.0);
+  const std::vector<Posture> chain =
+      planner::sweep(planner, heights, {}, planner::SweepStart::continuation);
+  ASSERT_EQ(chain.size(), heights.size());
+  for (const Posture& p : chain) {
+    ASSERT_TRUE(p.result.feasible) << p.result.message;
+    planner.set_height(p.result.height);
+    std::string what;
+    EXPECT_LE(independent_residual(planner, sc, p, &what), 1e-6)
+        << "height " << p.result.height << ": " << what;
+  }
+  const std::vector<Posture> best = planner::sweep(planner, heights);
+  std::printf("largest joint step between neighbours: continuation %.3f rad, warm and cold %.3f rad; "
+              "cost at the top %.0f and %.0f\n",
+              largest_joint_step(chain), largest_joint_step(best), chain.back().result.cost,
+              best.back().result.cost);
+  EXPECT_LT(largest_joint_step(chain), largest_joint_step(best));
+  for (std::size_t k = 0; k < best.size(); ++k)
+    EXPECT_LE(best[k].result.cost, chain[k].result.cost * (1 + 1e-6));  // the cheaper one per height
+}
+
 TEST(PlannerPaper, ColdSolveOptimisesFromItsFeasibleStart) {
   const codegen::Scenario sc = paper_scenario();
   PosturePlanner<Paper> planner(sc, PlannerSettings{});

@@ -411,10 +411,15 @@ class PosturePlanner {
     Eigen::Map<const Eigen::VectorXd> x(xp, nx);
     if (cached_ && x == x_cache_) return;
     ++evaluations_;
+    // The kinematics depend on the postures alone: the reduced problem evaluates each posture
+    // twice, with the QP's wrenches the second time.
+    const bool same_posture = cached_ && x.head(ny) == x_cache_.head(ny);
     x_cache_ = x;
     cached_ = true;
-    robot_.update(xp);
-    human_.update(xp + ixH);
+    if (!same_posture) {
+      robot_.update(xp);
+      human_.update(xp + ixH);
+    }
     std::array<W6, AR::kMaxContacts> wR{};
     std::array<W6, AH::kMaxContacts> wH{};
     for (int i = 0; i < nc; ++i) {
@@ -663,8 +668,8 @@ class PosturePlanner {
   // ---- The reduced problem: the postures alone ------------------------------------------------
   // Its variables are the postures y = x.head(ny); its equalities the poses of feet and hands;
   // its cost the optimal value of the static wrench QP at y (static_wrench_qp.hpp), which
-  // carries the equilibrium, the cones and the effort limits. SLSQP's subproblem then has 65
-  // variables and no inequality rows instead of 113 and 254 (the reference models).
+  // carries the equilibrium, the cones and the effort limits. SLSQP's subproblem then has 63
+  // variables and no inequality rows instead of 111 and 254 (the paper scenario).
   // A posture where no wrench holds the agents (the QP infeasible) gets a cost far above any
   // optimum and no slope, so that SLSQP's line search steps back from it.
   static constexpr double kNoEquilibriumCost = 1e12;

@@ -52,13 +52,26 @@ Posture decode(PosturePlanner<S>& planner, const PostureResult& r) {
   return p;
 }
 
+// How each height after the first is started.
+enum class SweepStart {
+  // From the previous heights and from the nominal posture; the cheaper answer wins. The best
+  // local optimum per height, but neighbouring heights may sit on different branches (the
+  // paper scenario: the top height's optimum is 33 % cheaper than the branch below it).
+  warm_and_cold,
+  // From the previous heights alone: one branch of local optima followed up the sweep, so
+  // that neighbouring postures stay closer (the references the controller blends between;
+  // the arms still wander along flat directions of the cost), in a quarter of the time.
+  continuation,
+};
+
 // Solves every height in order; `progress` is called after each. Each height starts from the
 // previous solutions extrapolated linearly in height (from the previous solution alone for the
 // second height, and again when the extrapolated start fails). Stops at the first infeasible
 // height (its result is the last element, with feasible = false).
 template <class S>
 std::vector<Posture> sweep(PosturePlanner<S>& planner, const std::vector<double>& heights,
-                           const std::function<void(int, const PostureResult&)>& progress = {}) {
+                           const std::function<void(int, const PostureResult&)>& progress = {},
+                           SweepStart start_from = SweepStart::warm_and_cold) {
   std::vector<Posture> out;
   for (std::size_t k = 0; k < heights.size(); ++k) {
     PostureResult r;
@@ -80,7 +93,7 @@ std::vector<Posture> sweep(PosturePlanner<S>& planner, const std::vector<double>
     }
     // The problem is not convex: a warm start can settle in a worse local optimum than a
     // start from the nominal posture. Keep the better of the two.
-    if (k > 0) {
+    if (k > 0 && start_from == SweepStart::warm_and_cold) {
       PostureResult cold = planner.solve(heights[k], nullptr);
       cold.seconds += r.seconds;
       cold.evaluations += r.evaluations;
