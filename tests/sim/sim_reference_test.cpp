@@ -54,9 +54,10 @@ SimReport run_standing(const std::string& motion) {
   return report(opt);
 }
 
-// The QP plans these models' grasps at exactly their 20 N bound (sideways handles held by
-// friction); the soft welds give it within 0.1 N. iCubGazeboV3.urdf gives every joint an
-// effort limit of 50000 N m, so the torque limits are always met there.
+// The QP plans these models' grasps at exactly their bound (sideways handles held by
+// friction), which the scenario sets at 21 N, so that the soft welds' compliance (up to
+// 0.5 N) leaves the 20 N the paper asks. iCubGazeboV3.urdf gives every joint an effort limit
+// of 50000 N m, so the torque limits are always met there.
 // The 48-DoF human holds the authors' box's handles squatting, balanced, the feet kept.
 TEST(SimReference, TheHumanHoldsTheHandlesSquattingBalancedWithTheFeetKept) {
   const auto scenario = ergolift::codegen::load_scenario(ERGOLIFT_CONTROL_REFERENCE_SCENARIO);
@@ -74,19 +75,18 @@ TEST(SimReference, TheRobotReachesTheLowBoxWithItsKneesBent) {
 }
 
 TEST(SimReference, StandingLiftMeetsThePaperFigures) {
-  ergolift::test::expect_paper_figures(run_standing("lift"), 0.1, -1.0);
+  ergolift::test::expect_paper_figures(run_standing("lift"), 0.0, -1.0);
 }
 TEST(SimReference, StandingUpAndDownMeetsThePaperFigures) {
-  ergolift::test::expect_paper_figures(run_standing("updown"), 0.1, -1.0);
+  ergolift::test::expect_paper_figures(run_standing("updown"), 0.0, -1.0);
 }
 
 // The paper's 0.35 -> 0.75 m lift, iCub squatting with its whole body from a standing scene at
 // 0.55 m, the 48-DoF human squatting to hold the handles, their welds twice as stiff as the
 // default (time constant 5 ms: with 10 ms a vibration between the robot's feet grew from
-// 2.0 s and tipped it at 2.8 s). It completes with every measure but the simulated
-// compression: the QP plans the grasps at their 20 N bound and the soft welds give 19.5 N
-// (host/sim/loop/README.md; the up-and-down motion falls in its first lowering).
-TEST(SimReference, SquatLiftCompletesWithinThePaperFiguresButTheCompression) {
+// 2.0 s and tipped it at 2.8 s). It completes with every measure (host/sim/loop/README.md;
+// the up-and-down motion falls in its first lowering).
+TEST(SimReference, SquatLiftMeetsThePaperFigures) {
   SimOptions opt;
   opt.scenario = ERGOLIFT_CONTROL_REFERENCE_SCENARIO;
   opt.motion = "lift";
@@ -94,7 +94,7 @@ TEST(SimReference, SquatLiftCompletesWithinThePaperFiguresButTheCompression) {
   opt.human_weld_timeconst = 0.005;
   opt.reference_postures = 5;  // the CoP margin: 32.5 mm, 7.7 mm with 9, 0.5 mm with 17
   const SimReport r = report(opt);
-  ergolift::test::expect_paper_figures(r, 0.6);
+  ergolift::test::expect_paper_figures(r);
   EXPECT_GT(r.cop_margin_min, 0.02);
 }
 
