@@ -88,6 +88,9 @@ std::string report_json(const SimReport& r) {
     << "  \"robot_cop_margin_min\": " << num(r.cop_margin_min) << ",\n"
     << "  \"robot_torque_ratio_max\": " << num(r.torque_ratio_max) << ",\n"
     << "  \"torque_limit_exceeded\": " << (r.torque_limit_exceeded ? "true" : "false") << ",\n"
+    << "  \"robot_joint_limit_excess_max\": " << num(r.joint_limit_excess_max) << ",\n"
+    << "  \"robot_joint_limit_excess_joint\": " << quoted(r.joint_limit_excess_joint) << ",\n"
+    << "  \"robot_joint_limit_excess_time\": " << num(r.joint_limit_excess_time) << ",\n"
     << "  \"psi\": {\"min\": " << num(r.psi_min) << ", \"max\": " << num(r.psi_max) << "},\n"
     << "  \"following\": {\"lag_ms\": " << num(r.follow_lag_ms)
     << ", \"hand_height_error_max\": " << num(r.follow_error_max) << "},\n"
@@ -129,6 +132,11 @@ std::string report_summary(const SimReport& r) {
     add("  robot centre of pressure: a foot lost the ground\n");
   add("  robot torques up to %.2f of the drives' limits%s\n", r.torque_ratio_max,
       r.torque_limit_exceeded ? " (EXCEEDED)" : "");
+  if (r.joint_limit_excess_max > 0.0)
+    add("  robot joints up to %.3f rad beyond their position limits (%s at t = %.2f s; no hard stops in the simulation)\n",
+        r.joint_limit_excess_max, r.joint_limit_excess_joint.c_str(), r.joint_limit_excess_time);
+  else
+    add("  robot joints within their position limits\n");
   if (std::isfinite(r.follow_lag_ms))
     add("  following: psi %.2f to %.2f, the robot's reference hands %.0f ms behind the person's, "
         "%.1f mm apart at most\n", r.psi_min, r.psi_max, r.follow_lag_ms, 1e3 * r.follow_error_max);

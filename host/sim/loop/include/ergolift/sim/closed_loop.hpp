@@ -521,6 +521,15 @@ struct ClosedLoop {
       if (k == 0 && !link && controller->activate(*in, 0.0) != control::ControllerStatus::ok)
         throw std::runtime_error("the controller refused to activate on the initial scene");
       const auto c0 = std::chrono::steady_clock::now();
+      for (int j = 0; j < Robot::n_joints; ++j) {
+        const auto& limit = Robot::joint_limits[j];
+        const double excess = std::max({0.0, limit.lower - in->q_robot.s(j), in->q_robot.s(j) - limit.upper});
+        if (excess > rep.joint_limit_excess_max) {
+          rep.joint_limit_excess_max = excess;
+          rep.joint_limit_excess_joint = std::string(Robot::joint_names[j]);
+          rep.joint_limit_excess_time = t;
+        }
+      }
       const control::TickStatus status =
           link ? link->cycle(now_ns, period_ns, *in, *out) : controller->tick(*in, *out);
       tick_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());

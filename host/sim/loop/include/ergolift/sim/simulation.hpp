@@ -150,6 +150,12 @@ struct SimReport {
   double cop_margin_min = 0.0;      // m, robot CoP inside its support polygon (> 0 inside)
   double torque_ratio_max = 0.0;    // max |τ_j| / effort_j of the commanded torques
   bool torque_limit_exceeded = false;
+  // How far the simulated robot's joints went beyond their URDF position limits (rad; 0 when
+  // they stayed within), which joint and when. The simulated joints have no hard stops and
+  // the controller has no joint-limit task, so this is measured, not prevented.
+  double joint_limit_excess_max = 0.0;
+  std::string joint_limit_excess_joint;
+  double joint_limit_excess_time = 0.0;
   double psi_min = 0.0, psi_max = 0.0;
   // Following: the height of the robot's reference hands at ψ (the posture s_des(ψ) on the
   // robot's standing feet) against the person's hands, both from where they started. The lag
