@@ -22,7 +22,7 @@ struct Options {
   bool json = false;
   double robot_standoff = PlannerSettings{}.robot_standoff;
   double human_standoff = PlannerSettings{}.human_standoff;
-  bool continuation = false;  // warm starts alone (SweepStart::continuation)
+  SweepStart start = SweepStart::both_ends;
 };
 
 double parse_number(const std::string& option, const std::string& text) {
@@ -66,11 +66,13 @@ Options parse(int argc, char** argv) {
     else if (arg == "--heights") o.heights = value();
     else if (arg == "--out" || arg == "-o") o.out = value();
     else if (arg == "--json") o.json = true;
-    else if (arg == "--continuation") o.continuation = true;
+    else if (arg == "--continuation") o.start = SweepStart::continuation;
+    else if (arg == "--cold-restarts") o.start = SweepStart::warm_and_cold;
     else if (arg == "--robot-standoff") o.robot_standoff = parse_number(arg, value());
     else if (arg == "--human-standoff") o.human_standoff = parse_number(arg, value());
     else throw codegen::InputError(arg + ": unknown option (usage: plan [--scenario FILE] "
-                                   "[--heights FROM:TO:N] [--continuation] --out FILE [--json])");
+                                   "[--heights FROM:TO:N] [--continuation | --cold-restarts] --out FILE "
+                                   "[--json])");
   }
   if (o.out.empty()) throw codegen::InputError("--out: missing (the references file to write)");
   return o;
@@ -127,7 +129,7 @@ int run_plan(int argc, char** argv) {
                         r.residual.value, r.residual.unit.empty() ? "" : r.residual.unit.c_str(),
                         1e3 * r.seconds);
           log << line << std::endl;
-        }, o.continuation ? SweepStart::continuation : SweepStart::warm_and_cold);
+        }, o.start);
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const PostureResult& last = postures.back().result;
     if (!last.feasible) {

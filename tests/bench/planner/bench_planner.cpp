@@ -1,8 +1,8 @@
 // bench_planner: the posture planner on the paper scenario.
 //   bench_planner [--heights N] [--json] [benchmark options]
 // Cases: one posture from the nominal start (cold), one posture warm-started from the
-// neighbouring height of an N-height sweep over [0.35, 0.75] m (warm), the whole sweep (each
-// height from warm and cold starts, or `continuation:1` from warm starts alone), and
+// neighbouring height of an N-height sweep over [0.35, 0.75] m (warm), the whole sweep
+// (`start`: 0 both ends, the default; 1 warm and cold at every height; 2 continuation), and
 // one evaluation of every value and gradient. The solving cases run twice: with the reduced
 // problem first (`reduced:1`, the default planner) and with the full problem alone
 // (`reduced:0`, PlannerSettings::reduced = false), the peer for the ratio. Counters: CPU time per posture (cpu_ms), the
@@ -109,8 +109,7 @@ BENCHMARK(BM_WarmPosture)->ArgName("reduced")->Arg(1)->Arg(0)->Unit(benchmark::k
 
 void BM_Sweep(benchmark::State& state) {
   Planner planner = make_planner(state.range(0) != 0);
-  const auto start = state.range(1) ? ergolift::planner::SweepStart::continuation
-                                    : ergolift::planner::SweepStart::warm_and_cold;
+  const auto start = static_cast<ergolift::planner::SweepStart>(state.range(1));
   const std::vector<double> h = heights();
   Tally t;  // its CPU counters per sweep, its other counters per posture
   std::vector<double> sweep_cpu;
@@ -128,10 +127,12 @@ void BM_Sweep(benchmark::State& state) {
   state.counters["heights"] = g_heights;
 }
 BENCHMARK(BM_Sweep)
-    ->ArgNames({"reduced", "continuation"})
+    ->ArgNames({"reduced", "start"})  // start: 0 both ends, 1 warm and cold, 2 continuation
     ->Args({1, 0})
     ->Args({1, 1})
+    ->Args({1, 2})
     ->Args({0, 0})
+    ->Args({0, 1})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 

@@ -183,6 +183,29 @@ void expect_exact_reduced_gradient(PosturePlanner<S>& planner, const Posture& p)
   std::printf("height %.2f m: reduced gradient |%.3g| against central differences: %.2g\n",
               p.result.height, grad.cwiseAbs().maxCoeff(), worst);
   EXPECT_LT(worst, 1e-5);
+
+  // The anchored problem SLSQP runs on: the joints alone, each agent's first foot kept on the
+  // floor by its base. At the planned posture the anchors are in place, so z gives back the
+  // posture and the same cost; its gradient (the implicit function theorem through the bases)
+  // against central differences of the cost in z.
+  const Eigen::VectorXd w = x.tail(x.size() - PosturePlanner<S>::ny);
+  const Eigen::VectorXd z = planner.anchored_variables(x);
+  ASSERT_LT(z.size(), PosturePlanner<S>::ny);
+  const double f_z = planner.anchored_cost(z, w);
+  EXPECT_NEAR(f_z, f, 1e-6 * f);
+  EXPECT_LT((planner.anchored_posture() - x.head(PosturePlanner<S>::ny)).cwiseAbs().maxCoeff(), 1e-8);
+  const Eigen::VectorXd grad_z = planner.anchored_gradient();
+  double worst_z = 0.0;
+  for (int k = 0; k < z.size(); ++k) {
+    Eigen::VectorXd zp = z, zm = z;
+    zp(k) += h;
+    zm(k) -= h;
+    const double fd = (planner.anchored_cost(zp, w) - planner.anchored_cost(zm, w)) / (2 * h);
+    worst_z = std::max(worst_z, std::abs(fd - grad_z(k)) / (1.0 + std::abs(grad_z(k))));
+  }
+  std::printf("height %.2f m: anchored gradient (%d joints) against central differences: %.2g\n",
+              p.result.height, static_cast<int>(z.size()), worst_z);
+  EXPECT_LT(worst_z, 1e-5);
 }
 
 // A short sweep on the paper scenario, shared by the tests below (solved once).
@@ -301,9 +324,9 @@ double largest_joint_step(const std::vector<Posture>& postures) {
 }
 
 // The continuation sweep follows one branch of optima: every posture meets its constraints,
-// and neighbouring postures differ less than in the warm-and-cold sweep, which changes branch
-// at the top (the paper scenario: 0.84 against 2.76 rad; the arms still wander along flat
-// directions of the cost), at a higher cost where the other sweep found a cheaper branch.
+// and neighbouring postures differ less than in the default sweep (both ends), which changes
+// branch near the top (the paper scenario: 0.84 against 2.79 rad; the arms still wander along
+// flat directions of the cost), at a higher cost where the default found a cheaper branch.
 TEST(PlannerPaper, ContinuationSweepStaysOnOneBranch) {
   const codegen::Scenario sc = paper_scenario();
   PosturePlanner<Paper> planner(sc, PlannerSettings{});
@@ -320,7 +343,7 @@ TEST(PlannerPaper, ContinuationSweepStaysOnOneBranch) {
         << "height " << p.result.height << ": " << what;
   }
   const std::vector<Posture> best = planner::sweep(planner, heights);
-  std::printf("largest joint step between neighbours: continuation %.3f rad, warm and cold %.3f rad; "
+  std::printf("largest joint step between neighbours: continuation %.3f rad, both ends %.3f rad; "
               "cost at the top %.0f and %.0f\n",
               largest_joint_step(chain), largest_joint_step(best), chain.back().result.cost,
               best.back().result.cost);

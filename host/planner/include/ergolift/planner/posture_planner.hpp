@@ -140,6 +140,7 @@ class PosturePlanner {
         for (int k = 3; k < 6; ++k) fixed.push_back(6 * i + k);
     wrench_qp_.resize(nw, kEquilibriumRows, fixed, 19 * nc + 2 * n_torques);
     place(0.5);
+    build_anchors();
   }
 
   const PlannerSettings& settings() const { return settings_; }
@@ -291,6 +292,25 @@ class PosturePlanner {
     return cost_reduced_;
   }
   const Eigen::Matrix<double, ny, 1>& reduced_gradient() const { return grad_reduced_; }
+  // The anchored variables z of a posture (its joints, and the bases of agents without feet),
+  // and the reduced cost as a function of them with its gradient (for the finite-difference
+  // test); NaN without equilibrium.
+  Eigen::VectorXd anchored_variables(const Eigen::VectorXd& x) const {
+    Eigen::VectorXd z(z_to_y_.size());
+    for (std::size_t k = 0; k < z_to_y_.size(); ++k) z(k) = x(z_to_y_[k]);
+    return z;
+  }
+  double anchored_cost(const Eigen::VectorXd& z, const Eigen::VectorXd& wrench_seed) {
+    w_reduced_ = wrench_seed;
+    reduced_cached_ = false;
+    z_cached_ = false;
+    wrench_qp_.forget_warm_start();
+    evaluate_anchored(z.data());
+    return reduced_equilibrium_ ? cost_reduced_ : std::numeric_limits<double>::quiet_NaN();
+  }
+  const Eigen::VectorXd& anchored_gradient() const { return grad_z_; }
+  // The posture that z gives (after anchored_cost()).
+  const Eigen::Matrix<double, ny, 1>& anchored_posture() const { return y_of_z_; }
   void set_height(double h) { place(h); }
 
  private:
@@ -406,16 +426,20 @@ class PosturePlanner {
     wrench_qp_.forget_warm_start();
   }
 
-  // All values and gradients at x (cached on x).
-  void evaluate(const double* xp) {
+  // All values and gradients at x (cached on x). Without `posture_derivatives` the columns of
+  // the postures in the equilibrium and effort rows and in the cost gradient are zero: the
+  // static wrench QP needs only the wrench columns, and the derivative of the generalised
+  // forces is the dearest part of an evaluation.
+  void evaluate(const double* xp, bool posture_derivatives = true) {
     Eigen::Map<const Eigen::VectorXd> x(xp, nx);
-    if (cached_ && x == x_cache_) return;
+    if (cached_ && x == x_cache_ && (cached_derivatives_ || !posture_derivatives)) return;
     ++evaluations_;
     // The kinematics depend on the postures alone: the reduced problem evaluates each posture
     // twice, with the QP's wrenches the second time.
     const bool same_posture = cached_ && x.head(ny) == x_cache_.head(ny);
     x_cache_ = x;
     cached_ = true;
+    cached_derivatives_ = posture_derivatives;
     if (!same_posture) {
       robot_.update(xp);
       human_.update(xp + ixH);
@@ -428,8 +452,13 @@ class PosturePlanner {
     }
     robot_.generalised_forces(wR, QR_);
     human_.generalised_forces(wH, QH_);
-    robot_.generalised_force_derivative(gravity_, wR, dQR_);
-    human_.generalised_force_derivative(gravity_, wH, dQH_);
+    if (posture_derivatives) {
+      robot_.generalised_force_derivative(gravity_, wR, dQR_);
+      human_.generalised_force_derivative(gravity_, wH, dQH_);
+    } else {
+      dQR_.setZero();
+      dQH_.setZero();
+    }
 
     Jeq_.setZero();
     grad_.setZero(nx);
@@ -681,7 +710,7 @@ class PosturePlanner {
     y_cache_ = y;
     Eigen::VectorXd x(nx);
     x << y, w_reduced_;
-    evaluate(x.data());
+    evaluate(x.data(), false);
     wrench_hessian(H_w_);
     const qp::QpStatus status = wrench_qp_.solve(
         H_w_, grad_.tail(nw), Jeq_.block(n_pose_rows_, ixW, kEquilibriumRows, nw),
@@ -722,22 +751,6 @@ class PosturePlanner {
     agent_block(human_, control::Agent::human, settings_.torque_weight_human);
   }
 
-  static double f_cost_reduced(unsigned, const double* y, double* g, void* data) {
-    auto* self = static_cast<PosturePlanner*>(data);
-    self->evaluate_reduced(y);
-    if (g) Eigen::Map<Eigen::Matrix<double, ny, 1>>{g} = self->grad_reduced_;
-    return self->cost_reduced_;
-  }
-  static void f_eq_reduced(unsigned m, double* res, unsigned, const double* y, double* g,
-                           void* data) {
-    auto* self = static_cast<PosturePlanner*>(data);
-    self->evaluate_reduced(y);  // the pose rows do not depend on the wrenches
-    Eigen::Map<Eigen::VectorXd>(res, m) = self->ceq_.head(m);
-    if (g)
-      Eigen::Map<Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(g, m, ny) =
-          self->Jeq_.topLeftCorner(m, ny);
-  }
-
   bool has_equilibrium(const Eigen::VectorXd& x) {
     w_reduced_ = x.tail(nw);
     reduced_cached_ = false;
@@ -746,32 +759,141 @@ class PosturePlanner {
     return reduced_equilibrium_;
   }
 
-  // SLSQP on the reduced problem from x's posture (its wrenches seed the QP); x gets the
-  // answer with its optimal wrenches. False when the QP has no equilibrium at the answer.
+  // ---- The anchored reduced problem: the joints alone ------------------------------------------
+  // Each agent with a foot keeps that foot (its first) on its floor pose by construction: its
+  // base pose follows from its joints, X_IB = X_IF* X_BF(s)^-1, so that SLSQP runs without
+  // the anchor's 6 variables and 6 pose rows per agent (51 variables and 24 rows instead of 63
+  // and 36 on the paper scenario: its subproblem's Householder sweeps are most of a warm
+  // posture's time). The derivatives follow from the implicit function theorem on the anchor's
+  // pose rows c_a(b, s) = 0: db/ds = -(dc_a/db)^-1 dc_a/ds, with dc_a/db invertible at the
+  // anchor (the identity in position and in the orientation error's rows).
+
+  void build_anchors() {
+    std::array<int, nc> pose_row{};
+    int row = 0;
+    for (int i = 0; i < nc; ++i) {
+      pose_row[i] = row;
+      row += S::contacts[i].kind == control::ContactKind::foot ? 6 : 3;
+    }
+    for (int a = 0; a < 2; ++a) {
+      const control::Agent who = a == 0 ? control::Agent::robot : control::Agent::human;
+      anchor_[a] = -1;
+      for (int i = 0; i < nc && anchor_[a] < 0; ++i)
+        if (S::contacts[i].agent == who && S::contacts[i].kind == control::ContactKind::foot)
+          anchor_[a] = i;
+      anchor_row_[a] = anchor_[a] >= 0 ? pose_row[anchor_[a]] : -1;
+    }
+    z_to_y_.clear();
+    for (int k = 0; k < ny; ++k) {
+      const int a = k < ixH ? 0 : 1;
+      const int local = k - (a == 0 ? 0 : ixH);
+      if (local < 6 && anchor_[a] >= 0) continue;
+      z_to_y_.push_back(k);
+    }
+    z_rows_.clear();
+    for (int r = 0; r < n_pose_rows_; ++r) {
+      bool anchor_row = false;
+      for (int a = 0; a < 2; ++a)
+        anchor_row = anchor_row || (anchor_[a] >= 0 && r >= anchor_row_[a] && r < anchor_row_[a] + 6);
+      if (!anchor_row) z_rows_.push_back(r);
+    }
+    grad_z_.resize(z_to_y_.size());
+    ceq_z_.resize(z_rows_.size());
+    Jeq_z_.resize(z_rows_.size(), z_to_y_.size());
+  }
+
+  // The base variables [p_IB; theta] of an agent whose anchor foot is at its floor pose.
+  template <class M, class A>
+  void anchored_base(const A& agent, int anchor, const double* s, double* base) const {
+    rbd::Configuration<M> q;  // the base at the origin: frame poses relative to the base
+    for (int j = 0; j < M::n_joints; ++j) q.s(j) = s[j];
+    rbd::Workspace<M> ws;
+    rbd::forward_kinematics<M>(q, ws);
+    const Eigen::Isometry3d X_IB =
+        X_foot_[anchor] * rbd::frame_pose<M>(ws, S::contacts[anchor].frame).inverse();
+    const Eigen::AngleAxisd theta(Eigen::Matrix3d(X_IB.linear() * agent.R_nominal.transpose()));
+    Eigen::Map<Eigen::Vector3d> p_IB(base), theta_IB(base + 3);
+    p_IB = X_IB.translation();
+    theta_IB = theta.angle() * theta.axis();
+  }
+
+  void evaluate_anchored(const double* zp) {
+    const int n_z = static_cast<int>(z_to_y_.size());
+    Eigen::Map<const Eigen::VectorXd> z(zp, n_z);
+    if (z_cached_ && z == z_cache_) return;
+    z_cached_ = true;
+    z_cache_ = z;
+    for (int k = 0; k < n_z; ++k) y_of_z_(z_to_y_[k]) = z(k);
+    if (anchor_[0] >= 0) anchored_base<Robot>(robot_, anchor_[0], y_of_z_.data() + 6, y_of_z_.data());
+    if (anchor_[1] >= 0)
+      anchored_base<Human>(human_, anchor_[1], y_of_z_.data() + ixH + 6, y_of_z_.data() + ixH);
+    evaluate_reduced(y_of_z_.data());
+    // The pose rows' Jacobian in y (valid whatever the equilibrium: kinematics alone).
+    Eigen::MatrixXd J_y = Jeq_.topLeftCorner(n_pose_rows_, ny);
+    Eigen::VectorXd g_y = grad_reduced_;
+    for (int a = 0; a < 2; ++a) {
+      if (anchor_[a] < 0) continue;
+      const int c = a == 0 ? 0 : ixH;
+      const int n = (a == 0 ? nxR : nxH) - 6;
+      const Eigen::Matrix<double, 6, 6> Jb = J_y.block<6, 6>(anchor_row_[a], c);
+      const Eigen::MatrixXd D = -Jb.partialPivLu().solve(J_y.block(anchor_row_[a], c + 6, 6, n));
+      g_y.segment(c + 6, n) += D.transpose() * g_y.segment<6>(c);
+      J_y.middleCols(c + 6, n) += J_y.middleCols<6>(c) * D;
+    }
+    for (int k = 0; k < n_z; ++k) grad_z_(k) = g_y(z_to_y_[k]);
+    for (std::size_t r = 0; r < z_rows_.size(); ++r) {
+      ceq_z_(r) = ceq_(z_rows_[r]);
+      for (int k = 0; k < n_z; ++k) Jeq_z_(r, k) = J_y(z_rows_[r], z_to_y_[k]);
+    }
+  }
+
+  static double f_cost_anchored(unsigned, const double* z, double* g, void* data) {
+    auto* self = static_cast<PosturePlanner*>(data);
+    self->evaluate_anchored(z);
+    if (g) Eigen::Map<Eigen::VectorXd>(g, self->grad_z_.size()) = self->grad_z_;
+    return self->cost_reduced_;
+  }
+  static void f_eq_anchored(unsigned m, double* res, unsigned n, const double* z, double* g,
+                            void* data) {
+    auto* self = static_cast<PosturePlanner*>(data);
+    self->evaluate_anchored(z);  // the pose rows do not depend on the wrenches
+    Eigen::Map<Eigen::VectorXd>(res, m) = self->ceq_z_;
+    if (g) Eigen::Map<Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>(g, m, n) = self->Jeq_z_;
+  }
+
+  // SLSQP on the anchored reduced problem from x's posture (its anchor feet on their floor
+  // poses; its wrenches seed the QP); x gets the answer with its optimal wrenches. False when
+  // the QP has no equilibrium at the answer.
   bool run_reduced(Eigen::VectorXd& x) {
     w_reduced_ = x.tail(nw);
     reduced_cached_ = false;
+    z_cached_ = false;
     wrench_qp_.forget_warm_start();
-    nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, ny);
-    std::vector<double> lb, ub;
-    bounds(lb, ub);
-    lb.resize(ny);
-    ub.resize(ny);
+    const int n_z = static_cast<int>(z_to_y_.size());
+    const int m = static_cast<int>(z_rows_.size());
+    nlopt_opt opt = nlopt_create(NLOPT_LD_SLSQP, n_z);
+    std::vector<double> lb_y, ub_y, lb(n_z), ub(n_z);
+    bounds(lb_y, ub_y);
+    for (int k = 0; k < n_z; ++k) {
+      lb[k] = lb_y[z_to_y_[k]];
+      ub[k] = ub_y[z_to_y_[k]];
+    }
     nlopt_set_lower_bounds(opt, lb.data());
     nlopt_set_upper_bounds(opt, ub.data());
     nlopt_set_maxeval(opt, settings_.max_evaluations);
-    nlopt_set_min_objective(opt, &f_cost_reduced, this);
-    const std::vector<double> teq(n_pose_rows_, settings_.nlopt_constraint_tolerance);
-    nlopt_add_equality_mconstraint(opt, n_pose_rows_, &f_eq_reduced, this, teq.data());
+    nlopt_set_min_objective(opt, &f_cost_anchored, this);
+    const std::vector<double> teq(m, settings_.nlopt_constraint_tolerance);
+    nlopt_add_equality_mconstraint(opt, m, &f_eq_anchored, this, teq.data());
     nlopt_set_ftol_rel(opt, 1e-10);
     nlopt_set_xtol_rel(opt, 1e-9);
-    std::vector<double> yv(x.data(), x.data() + ny);
-    for (int k = 0; k < ny; ++k) yv[k] = std::clamp(yv[k], lb[k], ub[k]);
+    const Eigen::VectorXd z0 = anchored_variables(x);
+    std::vector<double> zv(z0.data(), z0.data() + n_z);
+    for (int k = 0; k < n_z; ++k) zv[k] = std::clamp(zv[k], lb[k], ub[k]);
     double f = 0.0;
-    nlopt_optimize(opt, yv.data(), &f);
+    nlopt_optimize(opt, zv.data(), &f);
     nlopt_destroy(opt);
-    evaluate_reduced(yv.data());
-    x.head(ny) = Eigen::Map<const Eigen::Matrix<double, ny, 1>>(yv.data());
+    evaluate_anchored(zv.data());
+    x.head(ny) = y_of_z_;
     x.tail(nw) = w_reduced_;
     return reduced_equilibrium_;
   }
@@ -851,7 +973,7 @@ class PosturePlanner {
   std::vector<Row> eq_rows_;
   Residual worst_geometric_;
 
-  bool cached_ = false;
+  bool cached_ = false, cached_derivatives_ = false;
   Eigen::VectorXd x_cache_;
   int n_pose_rows_ = 0;
   StaticWrenchQp wrench_qp_;
@@ -859,6 +981,14 @@ class PosturePlanner {
   Eigen::Matrix<double, ny, 1> y_cache_, grad_reduced_;
   Eigen::VectorXd w_reduced_;
   Eigen::Matrix<double, nw, nw> H_w_;
+  // The anchored problem (build_anchors()): per agent its anchor foot contact (-1: none) and
+  // that contact's first pose row; the y index of each z variable; the pose rows it keeps.
+  std::array<int, 2> anchor_{-1, -1}, anchor_row_{-1, -1};
+  std::vector<int> z_to_y_, z_rows_;
+  bool z_cached_ = false;
+  Eigen::VectorXd z_cache_, grad_z_, ceq_z_;
+  Eigen::MatrixXd Jeq_z_;
+  Eigen::Matrix<double, ny, 1> y_of_z_ = Eigen::Matrix<double, ny, 1>::Zero();
   double cost_reduced_ = 0.0;
   int evaluations_ = 0;
   typename AR::Vel QR_;

@@ -1,6 +1,7 @@
 #pragma once
 // A sweep of box heights, each posture warm-started from the previous one, and the
 // references file that the controller's trajectory advancement reads (format: README.md).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -52,58 +53,93 @@ Posture decode(PosturePlanner<S>& planner, const PostureResult& r) {
   return p;
 }
 
-// How each height after the first is started.
+// How the heights are started.
 enum class SweepStart {
-  // From the previous heights and from the nominal posture; the cheaper answer wins. The best
-  // local optimum per height, but neighbouring heights may sit on different branches (the
-  // paper scenario: the top height's optimum is 33 % cheaper than the branch below it).
+  // Two branches of local optima: one followed down from the top height's posture (solved
+  // from the nominal one), then one up from the lowest height's, each height of the second
+  // started from the answers kept below it; per height the cheaper of the two. Both ends
+  // where the nominal start finds the cheap optima (the paper scenario: the top height's is
+  // a third cheaper than the branch followed up from below), at two cold postures per sweep.
+  both_ends,
+  // From the previous heights and from the nominal posture at every height; the cheaper
+  // answer wins. The best local optimum per height that these starts find, at one cold
+  // posture per height. Neighbouring heights may sit on different branches, as with both_ends.
   warm_and_cold,
-  // From the previous heights alone: one branch of local optima followed up the sweep, so
-  // that neighbouring postures stay closer (the references the controller blends between;
-  // the arms still wander along flat directions of the cost), in a quarter of the time.
+  // From the previous heights alone: one branch followed up the sweep, so that neighbouring
+  // postures stay closer (the references the controller blends between; the arms still wander
+  // along flat directions of the cost), in about half the time of both_ends.
   continuation,
 };
 
-// Solves every height in order; `progress` is called after each. Each height starts from the
-// previous solutions extrapolated linearly in height (from the previous solution alone for the
-// second height, and again when the extrapolated start fails). Stops at the first infeasible
-// height (its result is the last element, with feasible = false).
+namespace detail {
+
+// Height k from the answers at the heights before it, extrapolated linearly in height (from
+// the previous answer alone for the second height, and again when the extrapolated start
+// fails), or from the nominal posture for k = 0.
+template <class S>
+PostureResult solve_continued(PosturePlanner<S>& planner, const std::vector<double>& heights,
+                              std::size_t k, const std::vector<PostureResult>& before) {
+  if (k == 0) return planner.solve(heights[0], nullptr);
+  const Eigen::VectorXd& x1 = before[k - 1].x;
+  if (k < 2 || heights[k - 1] == heights[k - 2]) return planner.solve(heights[k], &x1);
+  const Eigen::VectorXd& x0 = before[k - 2].x;
+  const Eigen::VectorXd start =
+      x1 + (x1 - x0) * ((heights[k] - heights[k - 1]) / (heights[k - 1] - heights[k - 2]));
+  PostureResult r = planner.solve(heights[k], &start);
+  if (!r.feasible) {
+    const double spent = r.seconds;
+    const int evaluations = r.evaluations;
+    r = planner.solve(heights[k], &x1);
+    r.seconds += spent;
+    r.evaluations += evaluations;
+  }
+  return r;
+}
+
+// `alternative` replaces `r` when it is feasible and cheaper; r keeps the time and the
+// evaluations of both.
+inline void keep_cheaper(PostureResult& r, PostureResult alternative) {
+  alternative.seconds += r.seconds;
+  alternative.evaluations += r.evaluations;
+  if (alternative.feasible && (!r.feasible || alternative.cost < r.cost)) {
+    r = std::move(alternative);
+  } else {
+    r.seconds = alternative.seconds;
+    r.evaluations = alternative.evaluations;
+  }
+}
+
+}  // namespace detail
+
+// Solves every height in order; `progress` is called after each height in ascending order.
+// Stops at the first infeasible height (its result is the last element, with feasible =
+// false).
 template <class S>
 std::vector<Posture> sweep(PosturePlanner<S>& planner, const std::vector<double>& heights,
                            const std::function<void(int, const PostureResult&)>& progress = {},
-                           SweepStart start_from = SweepStart::warm_and_cold) {
+                           SweepStart start_from = SweepStart::both_ends) {
+  // both_ends: the branch down from the top first, its answers in ascending order.
+  std::vector<PostureResult> down;
+  if (start_from == SweepStart::both_ends && heights.size() > 1) {
+    const std::vector<double> descending(heights.rbegin(), heights.rend());
+    for (std::size_t k = 0; k < descending.size(); ++k) {
+      down.push_back(detail::solve_continued(planner, descending, k, down));
+      if (!down.back().feasible) break;
+    }
+    std::reverse(down.begin(), down.end());
+    down.insert(down.begin(), heights.size() - down.size(), PostureResult{});
+  }
+  std::vector<PostureResult> kept;
   std::vector<Posture> out;
   for (std::size_t k = 0; k < heights.size(); ++k) {
-    PostureResult r;
-    if (k >= 2 && heights[k - 1] != heights[k - 2]) {
-      const Eigen::VectorXd& x1 = out[k - 1].result.x;
-      const Eigen::VectorXd& x0 = out[k - 2].result.x;
-      const Eigen::VectorXd start =
-          x1 + (x1 - x0) * ((heights[k] - heights[k - 1]) / (heights[k - 1] - heights[k - 2]));
-      r = planner.solve(heights[k], &start);
-      if (!r.feasible) {
-        const double spent = r.seconds;
-        const int evaluations = r.evaluations;
-        r = planner.solve(heights[k], &x1);
-        r.seconds += spent;
-        r.evaluations += evaluations;
-      }
-    } else {
-      r = planner.solve(heights[k], k ? &out[k - 1].result.x : nullptr);
-    }
-    // The problem is not convex: a warm start can settle in a worse local optimum than a
-    // start from the nominal posture. Keep the better of the two.
-    if (k > 0 && start_from == SweepStart::warm_and_cold) {
-      PostureResult cold = planner.solve(heights[k], nullptr);
-      cold.seconds += r.seconds;
-      cold.evaluations += r.evaluations;
-      if (cold.feasible && (!r.feasible || cold.cost < r.cost)) {
-        r = std::move(cold);
-      } else {
-        r.seconds = cold.seconds;
-        r.evaluations = cold.evaluations;
-      }
-    }
+    PostureResult r = detail::solve_continued(planner, heights, k, kept);
+    // The problem is not convex: a warm start can settle in a worse local optimum than
+    // another start. Keep the better of the two.
+    if (!down.empty())
+      detail::keep_cheaper(r, down[k]);
+    else if (k > 0 && start_from == SweepStart::warm_and_cold)
+      detail::keep_cheaper(r, planner.solve(heights[k], nullptr));
+    kept.push_back(r);
     out.push_back(decode(planner, r));
     if (progress) progress(static_cast<int>(k), r);
     if (!r.feasible) break;
