@@ -14,9 +14,11 @@
 //   pressure, torsion, minimum normal force / grasp compression); every static joint torque
 //   within the joint's effort limit; joint position limits as bounds.
 // Cost: 1/2 (w_R |tau_R|^2 + w_H |tau_H|^2), the static joint torques of both agents.
-// Stages: a feasibility pass (LBFGS on the squared constraint residual), SLSQP, a Newton
-// projection on the equalities, and AUGLAG+LBFGS when SLSQP does not end feasible. The
-// constraints are always checked here, independently of NLopt's return code.
+// Stages: first the reduced problem (SLSQP over the joints, the wrenches from a QP at each
+// posture; below); when it does not end feasible, the full problem: a feasibility pass (LBFGS
+// on the squared constraint residual), SLSQP, a Newton projection on the equalities, and
+// AUGLAG+LBFGS when SLSQP does not end feasible. The constraints are always checked here,
+// independently of NLopt's return code.
 #include <nlopt.h>
 
 #include <Eigen/Dense>
@@ -697,8 +699,9 @@ class PosturePlanner {
   // ---- The reduced problem: the postures alone ------------------------------------------------
   // Its variables are the postures y = x.head(ny); its equalities the poses of feet and hands;
   // its cost the optimal value of the static wrench QP at y (static_wrench_qp.hpp), which
-  // carries the equilibrium, the cones and the effort limits. SLSQP's subproblem then has 63
-  // variables and no inequality rows instead of 111 and 254 (the paper scenario).
+  // carries the equilibrium, the cones and the effort limits. SLSQP runs on it with the anchor
+  // feet eliminated (below): 51 variables and no inequality rows instead of 111 and 254 (the
+  // paper scenario).
   // A posture where no wrench holds the agents (the QP infeasible) gets a cost far above any
   // optimum and no slope, so that SLSQP's line search steps back from it.
   static constexpr double kNoEquilibriumCost = 1e12;
