@@ -196,6 +196,7 @@ const std::map<std::string, std::vector<double>>& default_parameters() {
       {"object_pose_kd", {14.142135623730951, 14.142135623730951, 20, 2.23606797749979,
                           3.1622776601683795, 2.23606797749979}},
       {"robot_com_gain", {12.5, 12.5, 25}},
+      {"robot_posture_momentum_gain", {0}},
       {"robot_postural_kp", {50}},
       {"robot_postural_kd", {14.142135623730951}},
       {"torque_weight_robot", {1}},

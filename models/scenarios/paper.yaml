@@ -67,10 +67,15 @@ contacts:
      friction: 0.3333333333333333, min_normal_force: 20.0,
      sole: {x: [-0.04, 0.04], y: [-0.01, 0.01]}, normal: [0, 0, 1]}
 
-# The paper's and the authors' values (these are also the defaults).
+# The paper's and the authors' values (these are also the defaults), but for the robot's
+# posture: the angular momentum reference carries the posture's error (0 in the paper), with
+# an angular K_d to match (0.25 in the paper; 32 with 16 damps the posture at 0.71). Without
+# it the trunk pitched over the hips and the elbows folded past their limits in the lift
+# (models/scenarios/README.md).
 parameters:
   control_period: 0.001
-  robot_momentum_gain: [50, 50, 100, 0.25, 0.25, 0.25]
+  robot_momentum_gain: [50, 50, 100, 32, 32, 32]
+  robot_posture_momentum_gain: 16
   object_pose_kp: [50, 50, 100, 1.25, 2.5, 1.25]
   advancement_gain: 3000
   advancement_max_step: 0.5

@@ -23,6 +23,10 @@ inline void expect_paper_figures(const sim::SimReport& r, double compression_tol
   EXPECT_GE(r.planned_compression_min, 20.0 - 1e-6);
   EXPECT_FALSE(r.torque_limit_exceeded);
   EXPECT_GT(r.cop_margin_min, 0.0);  // no foot lost the ground at any tick
+  // The world has no hard stops, so nothing but the controller keeps the robot's joints within
+  // their position limits.
+  EXPECT_LT(r.joint_limit_excess_max, 0.01)
+      << r.joint_limit_excess_joint << " at t = " << r.joint_limit_excess_time << " s";
   EXPECT_EQ(r.qp_failed_ticks, 0);
   // Following: ψ runs through every reference posture, and the robot's reference hands rise
   // with the person's, within a centimetre and a tenth of a second.

@@ -55,8 +55,8 @@ SimReport run_standing(const std::string& motion) {
 }
 
 // The QP plans these models' grasps at exactly their bound (sideways handles held by
-// friction), which the scenario sets at 21 N, so that the soft welds' compliance (up to
-// 0.5 N) leaves the 20 N the paper asks. iCubGazeboV3.urdf gives every joint an effort limit
+// friction), which the scenario sets at 22 N, so that the soft welds' compliance (up to
+// 1.3 N in the squat up-and-down motion) leaves the 20 N the paper asks. iCubGazeboV3.urdf gives every joint an effort limit
 // of 50000 N m, so the torque limits are always met there.
 // The 48-DoF human holds the authors' box's handles squatting, balanced, the feet kept.
 TEST(SimReference, TheHumanHoldsTheHandlesSquattingBalancedWithTheFeetKept) {
@@ -81,21 +81,28 @@ TEST(SimReference, StandingUpAndDownMeetsThePaperFigures) {
   ergolift::test::expect_paper_figures(run_standing("updown"), 0.0, -1.0);
 }
 
-// The paper's 0.35 -> 0.75 m lift, iCub squatting with its whole body from a standing scene at
-// 0.55 m, the 48-DoF human squatting to hold the handles, their welds twice as stiff as the
-// default (time constant 5 ms: with 10 ms a vibration between the robot's feet grew from
-// 2.0 s and tipped it at 2.8 s). It completes with every measure (host/sim/loop/README.md;
-// the up-and-down motion falls in its first lowering).
-TEST(SimReference, SquatLiftMeetsThePaperFigures) {
+// The paper's 0.35 -> 0.75 m lift and its up-and-down motion, iCub squatting with its whole
+// body from a standing scene at 0.55 m, the 48-DoF human squatting to hold the handles, their
+// welds twice as stiff as the default (time constant 5 ms: with 10 ms a vibration between the
+// robot's feet grew from 2.0 s and tipped it at 2.8 s). Both complete with every measure
+// (host/sim/loop/README.md); without the posture in the robot's angular momentum reference
+// (robot_posture_momentum_gain 0) the up-and-down motion fell in its first lowering.
+SimOptions squat(const std::string& motion) {
   SimOptions opt;
   opt.scenario = ERGOLIFT_CONTROL_REFERENCE_SCENARIO;
-  opt.motion = "lift";
+  opt.motion = motion;
   opt.robot_stand_height = 0.55;
   opt.human_weld_timeconst = 0.005;
-  opt.reference_postures = 5;  // the CoP margin: 32.5 mm, 7.7 mm with 9, 0.5 mm with 17
-  const SimReport r = report(opt);
+  opt.reference_postures = 5;
+  return opt;
+}
+TEST(SimReference, SquatLiftMeetsThePaperFigures) {
+  const SimReport r = report(squat("lift"));
   ergolift::test::expect_paper_figures(r);
   EXPECT_GT(r.cop_margin_min, 0.02);
+}
+TEST(SimReference, SquatUpAndDownMeetsThePaperFigures) {
+  ergolift::test::expect_paper_figures(report(squat("updown")));
 }
 
 }  // namespace

@@ -296,6 +296,29 @@ TYPED_TEST_P(ControllerTest, RefusesANonPositiveWrenchRegularization) {
   }
 }
 
+// A negative or non-finite posture gain in the angular momentum reference is refused with one
+// line, by the reader and by the controller.
+TYPED_TEST_P(ControllerTest, RefusesABadPostureMomentumGain) {
+  using S = typename TypeParam::S;
+  codegen::Scenario s = this->scenario_;
+  for (const double v : {-1.0, std::numeric_limits<double>::quiet_NaN()}) {
+    s.parameters["robot_posture_momentum_gain"] = {v};
+    try {
+      (void)config::controller_parameters<S>(s, {this->scene_.inputs.q_robot.s});
+      ADD_FAILURE() << "accepted " << v;
+    } catch (const codegen::InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(s.path + ": parameters.robot_posture_momentum_gain: must be non-negative ("),
+                std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+    auto bad = this->scene_.parameters;
+    bad.robot_posture_momentum_gain = v;
+    typename TestFixture::Controller other;
+    EXPECT_EQ(other.configure(bad), control::ControllerStatus::bad_parameters);
+  }
+}
+
 TYPED_TEST_P(ControllerTest, PsiFollowsThePersonsHandsUpAndDown) {
   using S = typename TypeParam::S;
   // Two postures: the current one and one with the hands 25 cm higher.
@@ -380,6 +403,7 @@ REGISTER_TYPED_TEST_SUITE_P(ControllerTest, FindsTheArmJointsByName,
                             TorqueMinimisationBeatsFeasibleAlternatives,
                             TheTorquesGiveEveryContactItsConstrainedAcceleration,
                             TheRobotsNullSpaceRealisesThePosturalTaskWhateverTheWrenches,
+                            RefusesABadPostureMomentumGain,
                             DisplacedBoxGetsTheCommandedAcceleration,
                             RejectsNonFiniteInputAndBadParameters,
                             RefusesANonPositiveWrenchRegularization,

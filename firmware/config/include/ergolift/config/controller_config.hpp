@@ -63,6 +63,10 @@ control::ControllerParameters<S> controller_parameters(
   p.advancement_gain = s.parameter("advancement_gain");
   p.advancement_max_step = s.parameter("advancement_max_step");
   if (s.parameters.count("robot_com_gain")) p.robot_com_gain = fixed_vector<3>(s, "robot_com_gain");
+  p.robot_posture_momentum_gain = s.parameter("robot_posture_momentum_gain");
+  if (!(p.robot_posture_momentum_gain >= 0.0) || !std::isfinite(p.robot_posture_momentum_gain))
+    throw codegen::InputError(s.path + ": parameters.robot_posture_momentum_gain: must be "
+                              "non-negative (" + std::to_string(p.robot_posture_momentum_gain) + ")");
 
   if (robot_postures.empty() || static_cast<int>(robot_postures.size()) > control::kMaxPostures)
     throw codegen::InputError(s.path + ": references: " + std::to_string(robot_postures.size()) +

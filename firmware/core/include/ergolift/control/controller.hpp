@@ -90,6 +90,7 @@ class CollaborativeController {
 
   static bool valid(const Parameters& p) noexcept {
     bool ok = p.period > 0.0 && p.n_postures >= 1 && p.n_postures <= kMaxPostures &&
+              p.robot_posture_momentum_gain >= 0.0 &&
               p.torque_weight_robot >= 0.0 && p.torque_weight_human >= 0.0 &&
               p.human_foot_wrench_weight >= 0.0 && p.wrench_regularization > 0.0 &&
               p.pinv_damping > 0.0 && p.qp_failure_hold_ticks >= 0;
@@ -460,7 +461,8 @@ void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) 
   auto& b = problem_.b_eq;
   const Eigen::Vector3d g = Eigen::Map<const Eigen::Vector3d>(Robot::gravity.data());
 
-  // Robot: L̇* = L̇_des − K_d (L − L_des), L_des from the posture reference.
+  // Robot: L̇* = L̇_des − K_d (L − L_des), L_des from the posture reference (its CoM, and
+  // with robot_posture_momentum_gain its whole posture through the angular momentum).
   const Eigen::Vector3d p_G = rbd::center_of_mass<Robot>(robot_.ws);
   const Vector6d L = rbd::centroidal_momentum<Robot>(robot_.ws, nu_robot_);
   const Eigen::Isometry3d X_IB_ref = place_reference(advancement_.psi());
@@ -471,6 +473,14 @@ void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) 
   Vector6d L_des = Vector6d::Zero();
   L_des.template head<3>() =
       Robot::total_mass * (v_G_des + p_.robot_com_gain.cwiseProduct(p_G_des - p_G));
+  if (p_.robot_posture_momentum_gain > 0.0) {
+    rbd::Velocity<Robot> dq;  // q − q_ref in the mixed velocity's coordinates
+    dq.template head<3>() = in.q_robot.p_IB - X_IB_ref.translation();
+    dq.template segment<3>(3) = spatial::vee(in.q_robot.R_IB * X_IB_ref.linear().transpose());
+    dq.template tail<njR>() = s_robot_ - s_des_;
+    L_des.template tail<3>() = -p_.robot_posture_momentum_gain *
+                               rbd::centroidal_momentum<Robot>(robot_.ws, dq).template tail<3>();
+  }
   const Vector6d Ldot_star = -p_.robot_momentum_gain.cwiseProduct(L - L_des);
   for (int k = 0; k < ncR; ++k) {
     const int i = Sizes::robot_contacts[k];

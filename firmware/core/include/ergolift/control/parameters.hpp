@@ -25,6 +25,14 @@ struct ControllerParameters {
   // K_com (p_G,des - p_G)); 0], which makes the CoM track the posture's CoM.
   Vector6d robot_momentum_gain = (Vector6d() << 50, 50, 100, 0.25, 0.25, 0.25).finished();
   Eigen::Vector3d robot_com_gain{12.5, 12.5, 25.0};  // 1/s: critically damped with K_d
+  // Posture feedback inside the angular momentum reference: L_des,ang = −K_q [A_G Δq]_ang,
+  // the angular momentum of the velocity −K_q Δq that would take the robot to its placed
+  // reference (Δq: base pose and joints against the reference's). The postural task acts in
+  // the null space of the contacts and of the momentum, so without this term nothing brings
+  // back the whole-body motions that change the angular momentum (the trunk pitching over the
+  // hips, the elbows folding to keep the hands on the box): they are only damped, and drift.
+  // 0 is the paper's controller (L_des,ang = 0); it needs an angular K_d of the same order.
+  double robot_posture_momentum_gain = 0.0;  // 1/s
 
   // Object pose PD (position, then orientation through sk(R R_desᵀ)ᵛ).
   Vector6d object_kp = (Vector6d() << 50, 50, 100, 1.25, 2.5, 1.25).finished();
