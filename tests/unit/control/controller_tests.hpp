@@ -31,6 +31,22 @@ class ControllerTest : public ::testing::Test {
     ASSERT_EQ(controller_->activate(scene_.inputs), control::ControllerStatus::ok);
   }
 
+  // The scenario with parameters.<key> set to `value` is refused by the parameter reader with
+  // one line naming the file, the key and `message`.
+  void expect_parameter_refused(const std::string& key, double value, const std::string& message) {
+    codegen::Scenario s = scenario_;
+    s.parameters[key] = {value};
+    try {
+      (void)config::controller_parameters<S>(s, {scene_.inputs.q_robot.s});
+      ADD_FAILURE() << key << ": accepted " << value;
+    } catch (const codegen::InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(s.path + ": parameters." + key + ": " + message + " ("), std::string::npos)
+          << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+
   // Σ over an agent's contacts of cX^p f_i, plus m g, about the point c.
   Eigen::Matrix<double, 6, 1> net_wrench(const Eigen::Matrix<double, nf, 1>& f, control::Agent a,
                                          const Eigen::Vector3d& c, double mass) const {
@@ -280,38 +296,15 @@ TYPED_TEST_P(ControllerTest, RejectsNonFiniteInputAndBadParameters) {
 
 // A regularisation that would leave the QP's Hessian singular is refused with one line.
 TYPED_TEST_P(ControllerTest, RefusesANonPositiveWrenchRegularization) {
-  using S = typename TypeParam::S;
-  codegen::Scenario s = this->scenario_;
-  for (const double v : {0.0, -1e-6}) {
-    s.parameters["wrench_regularization"] = {v};
-    try {
-      (void)config::controller_parameters<S>(s, {this->scene_.inputs.q_robot.s});
-      ADD_FAILURE() << "accepted " << v;
-    } catch (const codegen::InputError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find(s.path + ": parameters.wrench_regularization: must be positive ("),
-                std::string::npos) << what;
-      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    }
-  }
+  for (const double v : {0.0, -1e-6})
+    this->expect_parameter_refused("wrench_regularization", v, "must be positive");
 }
 
 // A negative or non-finite posture gain in the angular momentum reference is refused with one
 // line, by the reader and by the controller.
 TYPED_TEST_P(ControllerTest, RefusesABadPostureMomentumGain) {
-  using S = typename TypeParam::S;
-  codegen::Scenario s = this->scenario_;
   for (const double v : {-1.0, std::numeric_limits<double>::quiet_NaN()}) {
-    s.parameters["robot_posture_momentum_gain"] = {v};
-    try {
-      (void)config::controller_parameters<S>(s, {this->scene_.inputs.q_robot.s});
-      ADD_FAILURE() << "accepted " << v;
-    } catch (const codegen::InputError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find(s.path + ": parameters.robot_posture_momentum_gain: must be non-negative ("),
-                std::string::npos) << what;
-      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
-    }
+    this->expect_parameter_refused("robot_posture_momentum_gain", v, "must be non-negative");
     auto bad = this->scene_.parameters;
     bad.robot_posture_momentum_gain = v;
     typename TestFixture::Controller other;
