@@ -2,18 +2,16 @@
 #
 # Runs ergolift-codegen on a scenario at build time and defines the INTERFACE target
 # ergolift_gen_<name>, whose include folder holds
-#   ergolift/gen/<name>/<agent>/{model,forward_kinematics,jacobians,jdot_nu,mass_matrix,
-#                                bias_forces,gravity_torques,center_of_mass,
-#                                centroidal_momentum}.hpp   for agent in robot, human, object
-#   ergolift/gen/<name>/scenario.hpp
+#   ergolift/gen/<name>/<agent>/model.hpp   the constexpr model, for agent in robot, human,
+#                                           object (the algorithms: ergolift/rbd/*.hpp)
+#   ergolift/gen/<name>/scenario.hpp        the coupled system: contacts, QP sizes
+#   ergolift/gen/<name>/parameters.hpp      the scenario's parameters
 # With CONTROLLER, also ergolift/gen/<name>/controller.hpp and the STATIC library
 # ergolift_controller_<name>, which compiles the collaborative controller once for the
 # scenario; include controller.hpp and link that library instead of instantiating it.
 # The generator writes a depfile naming the scenario and every URDF it read, so editing
 # any of them regenerates; it rewrites only files whose content changed.
 set(ERGOLIFT_GENERATED_AGENTS robot human object)
-set(ERGOLIFT_GENERATED_ALGORITHMS model forward_kinematics jacobians jdot_nu mass_matrix
-    bias_forces gravity_torques center_of_mass centroidal_momentum)
 
 function(ergolift_generate)
   cmake_parse_arguments(GEN "CONTROLLER" "NAME;SCENARIO" "AGENTS" ${ARGN})
@@ -22,11 +20,9 @@ function(ergolift_generate)
   endif()
   set(root ${CMAKE_BINARY_DIR}/generated/${GEN_NAME})
   set(out ${root}/ergolift/gen/${GEN_NAME})
-  set(outputs ${out}/scenario.hpp)
+  set(outputs ${out}/scenario.hpp ${out}/parameters.hpp)
   foreach(agent IN LISTS GEN_AGENTS)
-    foreach(algo IN LISTS ERGOLIFT_GENERATED_ALGORITHMS)
-      list(APPEND outputs ${out}/${agent}/${algo}.hpp)
-    endforeach()
+    list(APPEND outputs ${out}/${agent}/model.hpp)
   endforeach()
   set(controller_flag "")
   if(GEN_CONTROLLER)

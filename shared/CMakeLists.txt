@@ -1,7 +1,10 @@
-# Code both sides use: header-only, nothing here allocates in anything the tick calls.
+# Code both sides use. ergolift_shared is header-only (spatial algebra, the runtime contract,
+# the scenario's defaults, messages, hand-offs): nothing here allocates in anything the tick
+# calls. ergolift_scenario (scenario/) holds the readers of the scenario's files.
 add_library(ergolift_shared INTERFACE)
 target_include_directories(ergolift_shared INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ergolift_shared INTERFACE Eigen3::Eigen)
 
 add_subdirectory(heap_counter)
+add_subdirectory(scenario)
 add_subdirectory(msg)

@@ -105,7 +105,7 @@ SpatialInertia link_inertia(const ModelIR& ir, const urdf::Link& link) {
 
 class TreeBuilder {
  public:
-  TreeBuilder(const AgentSpec& agent, const urdf::ModelInterface& urdf, ModelIR& ir)
+  TreeBuilder(const scenario::AgentSpec& agent, const urdf::ModelInterface& urdf, ModelIR& ir)
       : agent_(agent), urdf_(urdf), ir_(ir) {
     for (std::size_t i = 0; i < agent.driven_joints.size(); ++i)
       driven_rank_[agent.driven_joints[i]] = static_cast<int>(i);
@@ -226,7 +226,7 @@ class TreeBuilder {
     add_link(*child, static_cast<int>(ir_.bodies.size()) - 1, Eigen::Isometry3d::Identity());
   }
 
-  const AgentSpec& agent_;
+  const scenario::AgentSpec& agent_;
   const urdf::ModelInterface& urdf_;
   ModelIR& ir_;
   std::map<std::string, int> driven_rank_;
@@ -271,7 +271,7 @@ bool subtree_has_mass(const ModelIR& ir, int b) {
 
 }  // namespace
 
-ModelIR build_model_ir(const AgentSpec& agent, const Eigen::Vector3d& gravity) {
+ModelIR build_model_ir(const scenario::AgentSpec& agent, const Eigen::Vector3d& gravity) {
   ModelIR ir;
   ir.name = agent.name;
   ir.urdf_path = agent.urdf;
@@ -332,7 +332,7 @@ ModelIR build_model_ir(const AgentSpec& agent, const Eigen::Vector3d& gravity) {
   return ir;
 }
 
-std::vector<ModelIR> build_scenario_ir(const Scenario& scenario) {
+std::vector<ModelIR> build_scenario_ir(const scenario::Scenario& scenario) {
   std::vector<ModelIR> irs;
   for (const auto& agent : scenario.agents) irs.push_back(build_model_ir(agent, scenario.gravity));
   // Contacts name frames that must exist.
@@ -347,7 +347,7 @@ std::vector<ModelIR> build_scenario_ir(const Scenario& scenario) {
   };
   for (const auto& c : scenario.contacts) {
     check(c.agent, c.frame, c.name);
-    if (c.kind == ContactKind::grasp) check(c.other_agent, c.other_frame, c.name);
+    if (c.kind == control::ContactKind::grasp) check(c.other_agent, c.other_frame, c.name);
   }
   return irs;
 }

@@ -11,7 +11,8 @@
 
 #include "ergolift/codegen/emitter.hpp"
 #include "ergolift/codegen/ir_builder.hpp"
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/atomic_file.hpp"
+#include "ergolift/scenario/scenario.hpp"
 #include "ergolift/codegen/summary.hpp"
 
 namespace fs = std::filesystem;
@@ -77,17 +78,13 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-// Writes through a temporary file and a rename, so a reader never sees half a file.
-void write_atomically(const fs::path& path, const std::string& content) {
+// Writes a file whose content changed (so that regeneration rebuilds nothing else), through
+// a temporary file and a rename, so a reader never sees half a file.
+void write_if_changed(const fs::path& path, const std::string& content) {
   if (fs::exists(path) && read_file(path) == content) return;
   fs::create_directories(path.parent_path());
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << content;
-    if (!f) throw std::runtime_error(tmp.string() + ": cannot write");
-  }
-  fs::rename(tmp, path);
+  std::string error;
+  if (!ergolift::write_file_atomically(path.string(), content, error)) throw std::runtime_error(error);
 }
 
 std::string escape_make(const std::string& path) {
@@ -106,25 +103,25 @@ int main(int argc, char** argv) {
   Options o;
   if (!parse(argc, argv, o)) return 2;
   try {
-    const Scenario scenario = load_scenario(o.scenario);
+    const ergolift::scenario::Scenario scenario = ergolift::scenario::load_scenario(o.scenario);
     const std::string name = o.name.empty() ? scenario.name : identifier(o.name);
     const std::vector<ModelIR> models = build_scenario_ir(scenario);
     GeneratedFiles files = emit_scenario(scenario, models, name);
     if (o.controller) files.merge(emit_controller(scenario, name));
-    for (const auto& [relative, content] : files) write_atomically(fs::path(o.out) / relative, content);
+    for (const auto& [relative, content] : files) write_if_changed(fs::path(o.out) / relative, content);
     if (!o.depfile.empty()) {
       std::string deps = escape_make(
           fs::absolute(fs::path(o.out) / ("ergolift/gen/" + name + "/scenario.hpp")).string()) + ":";
       deps += " " + escape_make(fs::absolute(o.scenario).string());
       for (const auto& a : scenario.agents) deps += " " + escape_make(fs::absolute(a.urdf).string());
-      write_atomically(o.depfile, deps + "\n");
+      write_if_changed(o.depfile, deps + "\n");
     }
     if (o.summary) {
       print_summary(std::cout, scenario, models);
       std::cout << "  kernels: " << files.size() << " headers in "
                 << (fs::path(o.out) / ("ergolift/gen/" + name)).string() << "\n";
     }
-  } catch (const InputError& e) {
+  } catch (const ergolift::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   } catch (const std::exception& e) {

@@ -1,5 +1,7 @@
 #include "ergolift/codegen/summary.hpp"
 
+#include "ergolift/contract/qp_sizes.hpp"
+
 #include <filesystem>
 #include <iomanip>
 
@@ -7,7 +9,7 @@
 
 namespace ergolift::codegen {
 
-void print_summary(std::ostream& out, const Scenario& scenario,
+void print_summary(std::ostream& out, const scenario::Scenario& scenario,
                    const std::vector<ModelIR>& models) {
   const auto flags = out.flags();
   out << "scenario " << scenario.name << " ("
@@ -35,13 +37,13 @@ void print_summary(std::ostream& out, const Scenario& scenario,
   out << "  contacts " << scenario.contacts.size() << ":\n";
   for (const auto& c : scenario.contacts) {
     out << "    " << std::left << std::setw(22) << c.name << std::right << " "
-        << (c.kind == ContactKind::foot ? "foot " : "grasp") << " " << c.agent << "/" << c.frame
+        << (c.kind == control::ContactKind::foot ? "foot " : "grasp") << " " << c.agent << "/" << c.frame
         << " -> "
-        << (c.kind == ContactKind::foot ? std::string("ground")
+        << (c.kind == control::ContactKind::foot ? std::string("ground")
                                         : c.other_agent + "/" + c.other_frame)
         << "  mu " << c.friction << ", min normal " << c.min_normal_force << " N\n";
   }
-  const QpSizes qp = qp_sizes(scenario);
+  const control::QpSizes qp = control::qp_sizes(static_cast<int>(scenario.contacts.size()));
   out << "  QP: " << qp.variables << " variables (contact wrenches), " << qp.equalities
       << " equalities (force tasks), " << qp.inequalities << " inequalities (contact cones)\n";
 }

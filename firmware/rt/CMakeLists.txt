@@ -6,10 +6,16 @@ target_link_libraries(ergolift_rt PUBLIC ergolift_core ergolift_platform_can)
 
 set(ERGOLIFT_RT_SCENARIO paper CACHE STRING "Generated scenario ergolift-rt is built for")
 
+# Built from generated code only: the scenario's kernels, contacts and parameters
+# (ergolift_generate) and its drives' table (ergolift_generate_drives). At run time it reads
+# a parameters file and the references file, never a scenario or a URDF.
+ergolift_generate_drives(NAME ${ERGOLIFT_RT_SCENARIO}
+  SCENARIO ${CMAKE_SOURCE_DIR}/models/scenarios/${ERGOLIFT_RT_SCENARIO}.yaml)
 add_executable(ergolift-rt main.cpp bench.cpp run.cpp)
 target_link_libraries(ergolift-rt PRIVATE ergolift_config ergolift_controller_${ERGOLIFT_RT_SCENARIO}
-                      ergolift_heap_counter ergolift_rt)
+                      ergolift_drives_${ERGOLIFT_RT_SCENARIO} ergolift_heap_counter ergolift_rt)
 target_compile_definitions(ergolift-rt PRIVATE
   ERGOLIFT_RT_CONTROLLER_HEADER="ergolift/gen/${ERGOLIFT_RT_SCENARIO}/controller.hpp"
+  ERGOLIFT_RT_DRIVES_HEADER="ergolift/gen/${ERGOLIFT_RT_SCENARIO}/drives.hpp"
   ERGOLIFT_RT_SCENARIO_TYPE=ergolift::gen::${ERGOLIFT_RT_SCENARIO}::Scenario
-  ERGOLIFT_DEFAULT_SCENARIO="${CMAKE_SOURCE_DIR}/models/scenarios/${ERGOLIFT_RT_SCENARIO}.yaml")
+  ERGOLIFT_RT_DRIVES_TYPE=ergolift::gen::${ERGOLIFT_RT_SCENARIO}::Drives)

@@ -19,7 +19,9 @@
 #include <vector>
 
 #include ERGOLIFT_RT_CONTROLLER_HEADER  // first: the controller is compiled once, in its library
-#include "ergolift/config/references.hpp"
+#include "ergolift/config/controller_config.hpp"
+#include "ergolift/scenario/parameters.hpp"
+#include "ergolift/scenario/references.hpp"
 #include "ergolift/config/standing_scene.hpp"
 #include "ergolift/heap_counter.hpp"
 
@@ -51,7 +53,7 @@ Distribution distribution(std::vector<double> v) {
 }
 
 struct Options {
-  std::string scenario = ERGOLIFT_DEFAULT_SCENARIO;
+  std::string parameters;  // empty: the generated scenario's
   std::string references;
   long ticks = 20000;
   bool json = false;
@@ -61,10 +63,10 @@ bool parse(int argc, char** argv, Options& o) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
-    if (a == "--scenario") {
+    if (a == "--parameters") {
       const char* v = value();
       if (!v) return false;
-      o.scenario = v;
+      o.parameters = v;
     } else if (a == "--references") {
       const char* v = value();
       if (!v) return false;
@@ -97,13 +99,18 @@ int run_bench(int argc, char** argv) {
   auto controller = std::make_unique<Controller>();
   std::unique_ptr<config::StandingScene<S>> scene;
   try {
-    const codegen::Scenario scenario = codegen::load_scenario(o.scenario);
-    scene = std::make_unique<config::StandingScene<S>>(config::StandingScene<S>::make(scenario));
+    const scenario::ParameterSet set =
+        o.parameters.empty() ? config::generated_parameters<S>()
+                             : scenario::read_parameters_file(o.parameters, config::generated_parameters<S>());
+    const std::string source = o.parameters.empty() ? "(compiled-in parameters)" : o.parameters;
+    const auto parameters = config::controller_parameters<S>(set, source, source + ": ");
+    scene = std::make_unique<config::StandingScene<S>>(config::StandingScene<S>::make(
+        parameters, config::find_arm_joints<typename S::Robot>(), config::find_arm_joints<typename S::Human>(), 0.55));
     if (!o.references.empty()) {
       std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
       std::vector<Eigen::VectorXd> postures;
-      for (const auto& p : config::read_references(o.references, names)) postures.push_back(p.robot_joints);
-      scene->parameters = config::controller_parameters<S>(scenario, postures);
+      for (const auto& p : scenario::read_references(o.references, names)) postures.push_back(p.robot_joints);
+      config::set_postures(scene->parameters, postures, o.references);
     }
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

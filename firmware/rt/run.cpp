@@ -5,6 +5,8 @@
 //                          sensors fed back cycle by cycle, the command frames compared with
 //                          the recorded ones.
 // --record FILE writes every frame the loop sent and received as a candump log.
+// The drives, the contacts and the default parameters are compiled in (the generated
+// scenario); --parameters FILE sets gains, weights and limits over them at start.
 #include "run.hpp"
 
 #include <chrono>
@@ -15,8 +17,10 @@
 #include <vector>
 
 #include ERGOLIFT_RT_CONTROLLER_HEADER  // first: the controller is compiled once, in its library
+#include ERGOLIFT_RT_DRIVES_HEADER
 #include "ergolift/config/controller_config.hpp"
-#include "ergolift/config/references.hpp"
+#include "ergolift/platform/drives_table.hpp"
+#include "ergolift/scenario/references.hpp"
 #include "ergolift/platform/candump_log.hpp"
 #include "ergolift/platform/udp_socket.hpp"
 #include "ergolift/platform/udp_tunnel.hpp"
@@ -30,7 +34,7 @@ using S = ERGOLIFT_RT_SCENARIO_TYPE;
 using Computer = RobotComputer<S>;
 
 struct Options {
-  std::string scenario = ERGOLIFT_DEFAULT_SCENARIO;
+  std::string parameters;  // empty: the generated scenario's
   std::string references;
   std::string can;      // udp:LOCAL:PEER | replay:DIR
   std::string sensors;  // udp:LOCAL:PEER
@@ -41,8 +45,8 @@ struct Options {
 
 constexpr const char* kUsage =
     "usage: ergolift-rt run --can udp:LOCAL:PEER --sensors udp:LOCAL:PEER --references FILE\n"
-    "                       [--scenario FILE] [--record FILE] [--timeout-ms N]\n"
-    "       ergolift-rt run --can replay:DIR [--scenario FILE] [--record FILE] [--torque-tolerance N]\n";
+    "                       [--parameters FILE] [--record FILE] [--timeout-ms N]\n"
+    "       ergolift-rt run --can replay:DIR [--parameters FILE] [--record FILE] [--torque-tolerance N]\n";
 
 bool parse_int(const char* text, int& v, int min) {
   if (text == nullptr) return false;
@@ -64,7 +68,7 @@ bool parse(int argc, char** argv, Options& o) {
       return true;
     };
     bool ok = true;
-    if (a == "--scenario") ok = text(o.scenario);
+    if (a == "--parameters") ok = text(o.parameters);
     else if (a == "--references") ok = text(o.references);
     else if (a == "--can") ok = text(o.can);
     else if (a == "--sensors") ok = text(o.sensors);
@@ -93,22 +97,23 @@ bool parse_udp(const std::string& option, const std::string& text, std::uint16_t
   return false;
 }
 
-// The scenario's drives and controller parameters with the given reference postures.
+// The compiled-in drives and controller parameters (over which the parameters file, if
+// any), with the given reference postures.
 bool configure(const Options& o, const std::string& references, Computer& computer,
                platform::DrivesConfig& drives) {
   try {
-    const codegen::Scenario scenario = codegen::load_scenario(o.scenario);
+    const scenario::ParameterSet set =
+        o.parameters.empty() ? config::generated_parameters<S>()
+                             : scenario::read_parameters_file(o.parameters, config::generated_parameters<S>());
+    const std::string source = o.parameters.empty() ? "(compiled-in parameters)" : o.parameters;
+    auto parameters = config::controller_parameters<S>(set, source, source + ": ");
     std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
     std::vector<Eigen::VectorXd> postures;
-    for (const auto& p : config::read_references(references, names)) postures.push_back(p.robot_joints);
-    const platform::DrivesConfigResult d = platform::load_drives_config(o.scenario);
-    if (!d.ok) {
-      std::cerr << "error: " << d.error << "\n";
-      return false;
-    }
-    drives = d.config;
+    for (const auto& p : scenario::read_references(references, names)) postures.push_back(p.robot_joints);
+    config::set_postures(parameters, postures, references);
+    drives = platform::drives_config(ERGOLIFT_RT_DRIVES_TYPE::table);
     std::string error;
-    if (!computer.configure(drives, config::controller_parameters<S>(scenario, postures), error)) {
+    if (!computer.configure(drives, parameters, error)) {
       std::cerr << "error: " << error << "\n";
       return false;
     }

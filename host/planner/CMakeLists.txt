@@ -4,7 +4,7 @@ find_package(NLopt REQUIRED)
 # The templated planner: header-only, for any generated scenario.
 add_library(ergolift_planner INTERFACE)
 target_include_directories(ergolift_planner INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ergolift_planner INTERFACE ergolift_core ergolift_codegen_lib NLopt::nlopt
+target_link_libraries(ergolift_planner INTERFACE ergolift_core ergolift_scenario NLopt::nlopt
                       Eigen3::Eigen)
 
 # run_plan() on the paper scenario's kernels (the shared CLI links this library).

@@ -9,7 +9,7 @@
 
 #include "ergolift/gen/paper/controller.hpp"
 #include "ergolift/config/controller_config.hpp"
-#include "ergolift/config/references.hpp"
+#include "ergolift/scenario/references.hpp"
 #include "ergolift/platform/candump_log.hpp"
 #include "ergolift/rt/robot_computer.hpp"
 #include "ergolift/rt/trace.hpp"
@@ -33,10 +33,10 @@ TEST(RobotComputer, ReplaysTheLiftStartWithoutAllocatingInAnyCycle) {
       << error;
   rt::split_trace(bus, feedback, expected);
 
-  const codegen::Scenario scenario = codegen::load_scenario(scenario_path);
+  const scenario::Scenario scenario = scenario::load_scenario(scenario_path);
   std::vector<std::string_view> joints(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
   std::vector<Eigen::VectorXd> postures;
-  for (const auto& p : config::read_references(dir + "/references.yaml", joints)) postures.push_back(p.robot_joints);
+  for (const auto& p : scenario::read_references(dir + "/references.yaml", joints)) postures.push_back(p.robot_joints);
   const platform::DrivesConfigResult drives = platform::load_drives_config(scenario_path);
   ASSERT_TRUE(drives.ok) << drives.error;
   auto computer = std::make_unique<rt::RobotComputer<S>>();

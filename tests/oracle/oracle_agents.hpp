@@ -1,7 +1,9 @@
 #pragma once
-// A generated agent's kernels as one type, so that tests can be written once for every
-// agent of every scenario: ERGOLIFT_ORACLE_AGENT(Tag, ns, scenario_file, "agent") defines
-// struct Tag forwarding to the functions of namespace ns (ergolift::gen::<n>::<agent>).
+// A generated agent and the rigid-body algorithms on it as one type, so that tests can be
+// written once for every agent of every scenario: ERGOLIFT_ORACLE_AGENT(Tag, ns,
+// scenario_file, "agent") defines struct Tag over the model ns::Model
+// (ergolift::gen::<n>::<agent>), calling ergolift::rbd::<algorithm><Model> as production
+// code does.
 #include <Eigen/Geometry>
 #include <map>
 #include <memory>
@@ -9,46 +11,51 @@
 #include <vector>
 
 #include "ergolift/codegen/ir_builder.hpp"
+#include "ergolift/rbd/algorithms.hpp"
 #include "ergolift/codegen/model_ir.hpp"
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 
 #define ERGOLIFT_ORACLE_AGENT(TAG, NS, SCENARIO_FILE, AGENT)                                 \
   struct TAG {                                                                               \
     using Model = NS::Model;                                                                 \
-    using Configuration = NS::Configuration;                                                 \
-    using Velocity = NS::Velocity;                                                           \
-    using Workspace = NS::Workspace;                                                         \
-    using MassMatrix = NS::MassMatrix;                                                       \
-    using FrameJacobian = NS::FrameJacobian;                                                 \
-    using CentroidalMatrix = NS::CentroidalMatrix;                                           \
-    using Vector6 = NS::Vector6;                                                             \
+    using Configuration = ergolift::rbd::Configuration<Model>;                               \
+    using Velocity = ergolift::rbd::Velocity<Model>;                                         \
+    using Workspace = ergolift::rbd::Workspace<Model>;                                       \
+    using MassMatrix = ergolift::rbd::MassMatrix<Model>;                                     \
+    using FrameJacobian = ergolift::rbd::FrameJacobian<Model>;                               \
+    using CentroidalMatrix = ergolift::rbd::CentroidalMatrix<Model>;                         \
+    using Vector6 = ergolift::rbd::Vector6;                                                  \
     static constexpr const char* scenario = SCENARIO_FILE;                                   \
     static constexpr const char* agent = AGENT;                                              \
     static void forward_kinematics(const Configuration& q, Workspace& ws) {                  \
-      NS::forward_kinematics(q, ws);                                                         \
+      ergolift::rbd::forward_kinematics<Model>(q, ws);                                       \
     }                                                                                        \
     static Eigen::Isometry3d frame_pose(const Workspace& ws, int f) {                        \
-      return NS::frame_pose(ws, static_cast<Model::Frame>(f));                               \
+      return ergolift::rbd::frame_pose<Model>(ws, f);                                        \
     }                                                                                        \
     static void frame_jacobian(const Workspace& ws, int f, FrameJacobian& J) {               \
-      NS::frame_jacobian(ws, static_cast<Model::Frame>(f), J);                               \
+      ergolift::rbd::frame_jacobian<Model>(ws, f, J);                                        \
     }                                                                                        \
     static Vector6 frame_jdot_nu(Workspace& ws, const Velocity& nu, int f) {                 \
-      return NS::frame_jdot_nu(ws, nu, static_cast<Model::Frame>(f));                        \
+      return ergolift::rbd::frame_jdot_nu<Model>(ws, nu, f);                                 \
     }                                                                                        \
-    static void mass_matrix(Workspace& ws, MassMatrix& M) { NS::mass_matrix(ws, M); }        \
+    static void mass_matrix(Workspace& ws, MassMatrix& M) {                                  \
+      ergolift::rbd::mass_matrix<Model>(ws, M);                                              \
+    }                                                                                        \
     static void bias_forces(Workspace& ws, const Velocity& nu, Velocity& h) {                \
-      NS::bias_forces(ws, nu, h);                                                            \
+      ergolift::rbd::bias_forces<Model>(ws, nu, h);                                          \
     }                                                                                        \
-    static void gravity_torques(Workspace& ws, Velocity& g) { NS::gravity_torques(ws, g); }  \
+    static void gravity_torques(Workspace& ws, Velocity& g) {                                \
+      ergolift::rbd::gravity_torques<Model>(ws, g);                                          \
+    }                                                                                        \
     static Eigen::Vector3d center_of_mass(const Workspace& ws) {                             \
-      return NS::center_of_mass(ws);                                                         \
+      return ergolift::rbd::center_of_mass<Model>(ws);                                       \
     }                                                                                        \
     static void centroidal_momentum_matrix(Workspace& ws, CentroidalMatrix& A) {             \
-      NS::centroidal_momentum_matrix(ws, A);                                                 \
+      ergolift::rbd::centroidal_momentum_matrix<Model>(ws, A);                               \
     }                                                                                        \
     static Vector6 centroidal_momentum(Workspace& ws, const Velocity& nu) {                  \
-      return NS::centroidal_momentum(ws, nu);                                                \
+      return ergolift::rbd::centroidal_momentum<Model>(ws, nu);                              \
     }                                                                                        \
   }
 
@@ -60,7 +67,7 @@ inline const codegen::ModelIR& scenario_ir(const std::string& scenario, const st
   static std::map<std::string, std::vector<codegen::ModelIR>> cache;
   auto it = cache.find(scenario);
   if (it == cache.end()) {
-    it = cache.emplace(scenario, codegen::build_scenario_ir(codegen::load_scenario(scenario))).first;
+    it = cache.emplace(scenario, codegen::build_scenario_ir(scenario::load_scenario(scenario))).first;
   }
   for (const auto& ir : it->second) {
     if (ir.name == agent) return ir;

@@ -13,7 +13,7 @@
 
 #include <unistd.h>
 
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 #include "ergolift/planner/run_plan.hpp"
 #include "ergolift/sim/planned_postures.hpp"
 #include "ergolift/sim/simulation.hpp"
@@ -44,7 +44,7 @@ std::string error_of(const std::string& text) {
   const fs::path p = write(text);
   try {
     (void)read_planned_postures(p.string(), kRobot, kHuman);
-  } catch (const ergolift::codegen::InputError& e) {
+  } catch (const ergolift::ergolift::InputError& e) {
     fs::remove(p);
     return e.what();
   }

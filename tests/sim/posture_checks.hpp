@@ -47,7 +47,7 @@ void expect_at_handles(const rbd::Configuration<Model>& q0, const rbd::Configura
 // whole body, the elbows `elbow_margin` inside their limits: returns the sum of its knees'
 // bend (rad).
 template <class S>
-double expect_robot_posture_at_handles(const codegen::Scenario& scenario, const config::ArmJoints& robot_arms,
+double expect_robot_posture_at_handles(const scenario::Scenario& scenario, const config::ArmJoints& robot_arms,
                                        const config::ArmJoints& human_arms, double stand_height, double height,
                                        double elbow_margin) {
   using Robot = typename S::Robot;
@@ -96,7 +96,7 @@ double expect_robot_posture_at_handles(const codegen::Scenario& scenario, const 
 }
 
 template <class S>
-void expect_human_posture_at_handles(const codegen::Scenario& scenario, const config::ArmJoints& robot_arms,
+void expect_human_posture_at_handles(const scenario::Scenario& scenario, const config::ArmJoints& robot_arms,
                                      const config::ArmJoints& human_arms) {
   using Human = typename S::Human;
   using Object = typename S::Object;

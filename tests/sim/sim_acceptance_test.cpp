@@ -17,7 +17,7 @@
 #include <unistd.h>
 
 #include "ergolift/gen/paper/controller.hpp"  // first: compiled once, in its library
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 #include "ergolift/sim/human_motion.hpp"
 #include "ergolift/sim/simulation.hpp"
 #include "posture_checks.hpp"
@@ -166,7 +166,7 @@ TEST(SimAcceptance, TheUpAndDownMotionThroughTheCanStackMatchesTheDirectConnecti
 // The person holds the paper box's handles squatting, balanced, the feet kept.
 TEST(HumanPostures, HoldTheHandlesSquattingBalancedWithTheFeetKept) {
   using S = ergolift::gen::paper::Scenario;
-  const auto scenario = ergolift::codegen::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml");
+  const auto scenario = ergolift::scenario::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml");
   ergolift::test::expect_human_posture_at_handles<S>(scenario, ergolift::config::find_arm_joints<S::Robot>(),
                                                      ergolift::config::find_arm_joints<S::Human>());
 }
@@ -175,7 +175,7 @@ TEST(HumanPostures, HoldTheHandlesSquattingBalancedWithTheFeetKept) {
 // more than a radian), the soles kept and balanced, the elbows 0.6 rad off their limits.
 TEST(RobotPostures, ReachTheLowBoxSquattingBalancedWithTheFeetKept) {
   using S = ergolift::gen::paper::Scenario;
-  const auto scenario = ergolift::codegen::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml");
+  const auto scenario = ergolift::scenario::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml");
   const double knees = ergolift::test::expect_robot_posture_at_handles<S>(
       scenario, ergolift::config::find_arm_joints<S::Robot>(), ergolift::config::find_arm_joints<S::Human>(), 0.60,
       0.35, 0.6);
@@ -232,7 +232,7 @@ TEST(HumanMotion, RecordedFileIsInterpolatedAndCheckedByLine) {
   try {
     ergolift::sim::RecordedMotion(bad, {"a", "b"}, rest);
     FAIL() << "no error for a bad number";
-  } catch (const ergolift::codegen::InputError& e) {
+  } catch (const ergolift::ergolift::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.csv:3"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);

@@ -60,14 +60,14 @@ SimReport run_standing(const std::string& motion) {
 // of 50000 N m, so the torque limits are always met there.
 // The 48-DoF human holds the authors' box's handles squatting, balanced, the feet kept.
 TEST(SimReference, TheHumanHoldsTheHandlesSquattingBalancedWithTheFeetKept) {
-  const auto scenario = ergolift::codegen::load_scenario(ERGOLIFT_CONTROL_REFERENCE_SCENARIO);
+  const auto scenario = ergolift::scenario::load_scenario(ERGOLIFT_CONTROL_REFERENCE_SCENARIO);
   ergolift::test::expect_human_posture_at_handles<ergolift::gen::control_reference::Scenario>(
       scenario, ergolift::config::find_arm_joints<Loop::Robot>(), human_arms());
 }
 
 // iCub reaches the authors' box at 0.35 m with its whole body, knees bent, soles kept, balanced.
 TEST(SimReference, TheRobotReachesTheLowBoxWithItsKneesBent) {
-  const auto scenario = ergolift::codegen::load_scenario(ERGOLIFT_CONTROL_REFERENCE_SCENARIO);
+  const auto scenario = ergolift::scenario::load_scenario(ERGOLIFT_CONTROL_REFERENCE_SCENARIO);
   const double knees = ergolift::test::expect_robot_posture_at_handles<ergolift::gen::control_reference::Scenario>(
       scenario, ergolift::config::find_arm_joints<Loop::Robot>(), human_arms(), 0.55, 0.35, 0.6);
   EXPECT_GT(knees, 1.0);

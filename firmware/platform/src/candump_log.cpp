@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "ergolift/platform/atomic_file.hpp"
+#include "ergolift/scenario/atomic_file.hpp"
 
 namespace ergolift::platform {
 namespace {
@@ -282,7 +282,7 @@ std::string format_candump(const CandumpLog& log) {
 }
 
 bool write_candump(const std::string& path, const CandumpLog& log, std::string& error) {
-  return write_file_atomically(path, format_candump(log), error);
+  return ergolift::write_file_atomically(path, format_candump(log), error);
 }
 
 ReplayTransport::ReplayTransport(CandumpLog log, std::size_t sent_capacity)

@@ -12,7 +12,7 @@
 
 #include <tinyxml2.h>
 
-#include "ergolift/perception/input_error.hpp"
+#include "ergolift/input_error.hpp"
 
 namespace ergolift::perception {
 namespace {

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "ergolift/perception/input_error.hpp"
+#include "ergolift/input_error.hpp"
 
 namespace ergolift::perception {
 namespace {

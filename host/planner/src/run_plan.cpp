@@ -29,7 +29,7 @@ double parse_number(const std::string& option, const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw codegen::InputError(option + ": '" + text + "' is not a finite number");
+    throw ergolift::InputError(option + ": '" + text + "' is not a finite number");
   return v;
 }
 
@@ -39,16 +39,16 @@ std::vector<double> parse_heights(const std::string& text) {
   if (a == std::string::npos) return {parse_number("--heights", text)};
   const auto b = text.find(':', a + 1);
   if (b == std::string::npos)
-    throw codegen::InputError("--heights: '" + text + "' is not FROM:TO:N");
+    throw ergolift::InputError("--heights: '" + text + "' is not FROM:TO:N");
   const double from = parse_number("--heights", text.substr(0, a));
   const double to = parse_number("--heights", text.substr(a + 1, b - a - 1));
   const std::string n_text = text.substr(b + 1);
   char* end = nullptr;
   const long n = std::strtol(n_text.c_str(), &end, 10);
   if (n_text.empty() || *end != '\0' || n < 1 || n > 1000)
-    throw codegen::InputError("--heights: N = '" + n_text + "' is not a count from 1 to 1000");
+    throw ergolift::InputError("--heights: N = '" + n_text + "' is not a count from 1 to 1000");
   if (n == 1 && from != to)
-    throw codegen::InputError("--heights: '" + text + "': one height needs FROM = TO");
+    throw ergolift::InputError("--heights: '" + text + "': one height needs FROM = TO");
   std::vector<double> h;
   for (long k = 0; k < n; ++k) h.push_back(n == 1 ? from : from + (to - from) * k / (n - 1));
   return h;
@@ -59,7 +59,7 @@ Options parse(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw codegen::InputError(arg + ": missing value");
+      if (i + 1 >= argc) throw ergolift::InputError(arg + ": missing value");
       return argv[++i];
     };
     if (arg == "--scenario") o.scenario = value();
@@ -70,11 +70,11 @@ Options parse(int argc, char** argv) {
     else if (arg == "--cold-restarts") o.start = SweepStart::warm_and_cold;
     else if (arg == "--robot-standoff") o.robot_standoff = parse_number(arg, value());
     else if (arg == "--human-standoff") o.human_standoff = parse_number(arg, value());
-    else throw codegen::InputError(arg + ": unknown option (usage: plan [--scenario FILE] "
+    else throw ergolift::InputError(arg + ": unknown option (usage: plan [--scenario FILE] "
                                    "[--heights FROM:TO:N] [--continuation | --cold-restarts] --out FILE "
                                    "[--json])");
   }
-  if (o.out.empty()) throw codegen::InputError("--out: missing (the references file to write)");
+  if (o.out.empty()) throw ergolift::InputError("--out: missing (the references file to write)");
   return o;
 }
 
@@ -92,18 +92,18 @@ std::string json_string(const std::string& s) {
 int run_plan(int argc, char** argv) {
   Options o;
   std::vector<double> heights;
-  codegen::Scenario scenario;
+  scenario::Scenario scenario;
   try {
     o = parse(argc, argv);
-    scenario = codegen::load_scenario(o.scenario);
+    scenario = scenario::load_scenario(o.scenario);
     if (scenario.name != Kernels::name)
-      throw codegen::InputError(o.scenario + ": name: '" + scenario.name +
+      throw ergolift::InputError(o.scenario + ": name: '" + scenario.name +
                                 "' where this program's kernels are for '" +
                                 std::string(Kernels::name) + "'");
     if (o.heights.empty()) {
       heights = scenario.parameters.at("reference_heights");
       if (heights.empty())
-        throw codegen::InputError(o.scenario + ": parameters.reference_heights: empty");
+        throw ergolift::InputError(o.scenario + ": parameters.reference_heights: empty");
     } else {
       heights = parse_heights(o.heights);
     }

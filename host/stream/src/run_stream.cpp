@@ -14,7 +14,7 @@
 #include "ergolift/gen/paper/human/model.hpp"
 #include "ergolift/msg/human_state_dds.hpp"
 #include "ergolift/perception/human_estimator.hpp"
-#include "ergolift/perception/input_error.hpp"
+#include "ergolift/input_error.hpp"
 #include "ergolift/perception/mvnx.hpp"
 #include "ergolift/perception/recording.hpp"
 #include "ergolift/perception/synthetic.hpp"
@@ -24,7 +24,7 @@ namespace ergolift::stream {
 namespace {
 
 using Human = gen::paper::human::Model;
-using perception::InputError;
+using ergolift::InputError;
 
 struct Arguments {
   std::string input;
@@ -190,7 +190,7 @@ int run(const Arguments& a) {
 int run_stream(int argc, char** argv) {
   try {
     return run(parse(argc, argv));
-  } catch (const perception::InputError& e) {
+  } catch (const ergolift::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

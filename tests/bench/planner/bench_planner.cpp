@@ -28,7 +28,7 @@ int g_heights = 10;
 Planner make_planner(bool reduced = true) {
   ergolift::planner::PlannerSettings settings;
   settings.reduced = reduced;
-  return Planner(ergolift::codegen::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) +
+  return Planner(ergolift::scenario::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) +
                                                   "/models/scenarios/paper.yaml"),
                  settings);
 }

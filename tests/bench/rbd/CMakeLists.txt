@@ -14,10 +14,7 @@ set(ERGOLIFT_BENCH_INCLUDES "")
 set(ERGOLIFT_BENCH_AGENTS "")
 foreach(scenario IN LISTS bench_scenarios)
   foreach(agent IN LISTS ERGOLIFT_GENERATED_AGENTS)
-    foreach(algo IN LISTS ERGOLIFT_GENERATED_ALGORITHMS)
-      string(APPEND ERGOLIFT_BENCH_INCLUDES
-        "#include \"ergolift/gen/${scenario}/${agent}/${algo}.hpp\"\n")
-    endforeach()
+    string(APPEND ERGOLIFT_BENCH_INCLUDES "#include \"ergolift/gen/${scenario}/${agent}/model.hpp\"\n")
     string(APPEND ERGOLIFT_BENCH_AGENTS
       "ERGOLIFT_ORACLE_AGENT(${scenario}_${agent}, ergolift::gen::${scenario}::${agent}, \"\", \"${agent}\");\n")
   endforeach()

@@ -40,7 +40,7 @@
 #include <unistd.h>
 
 #include "ergolift/codegen/ir_builder.hpp"
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 #include "ergolift/sim/mjcf_builder.hpp"
 #include "ergolift/sim/mujoco_model.hpp"
 #include "bench_scenarios.hpp"
@@ -48,7 +48,7 @@
 namespace {
 
 using ergolift::codegen::ModelIR;
-using ergolift::codegen::Scenario;
+using ergolift::scenario::Scenario;
 namespace sim = ergolift::sim;
 
 // One scenario: its IRs, and the frames each agent's contacts use (handles for the box).
@@ -58,7 +58,7 @@ struct ScenarioData {
   std::map<std::string, std::vector<std::string>> contact_frames;  // agent -> frames
 
   explicit ScenarioData(const std::string& path)
-      : scenario(ergolift::codegen::load_scenario(path)),
+      : scenario(ergolift::scenario::load_scenario(path)),
         irs(ergolift::codegen::build_scenario_ir(scenario)) {
     for (const auto& c : scenario.contacts) {
       contact_frames[c.agent].push_back(c.frame);

@@ -85,7 +85,7 @@ TEST_F(BadInput, ValidArmGenerates) {
   write("arm.urdf", arm_urdf());
   write("scenario.yaml", arm_scenario());
   EXPECT_EQ(run(), 0) << stderr_;
-  EXPECT_TRUE(fs::exists(dir_ / "out/ergolift/gen/scenario/robot/mass_matrix.hpp"));
+  EXPECT_TRUE(fs::exists(dir_ / "out/ergolift/gen/scenario/robot/model.hpp"));
 }
 
 TEST_F(BadInput, MissingScenarioFile) {

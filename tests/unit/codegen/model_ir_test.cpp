@@ -9,11 +9,13 @@
 #include <sstream>
 
 #include "ergolift/codegen/emitter.hpp"
+#include "ergolift/contract/qp_sizes.hpp"
 #include "ergolift/codegen/ir_builder.hpp"
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 
 namespace fs = std::filesystem;
 using namespace ergolift::codegen;
+using namespace ergolift::scenario;
 
 namespace {
 
@@ -64,7 +66,7 @@ TEST(ModelIr, PaperScenario) {
   EXPECT_EQ(box.nv(), 6);
   EXPECT_NEAR(box.total_mass(), 4.0, 1e-12);
   EXPECT_EQ(s.contacts.size(), 8u);
-  EXPECT_EQ(qp_sizes(s).variables, 48);
+  EXPECT_EQ(ergolift::control::qp_sizes(static_cast<int>(s.contacts.size())).variables, 48);
 }
 
 TEST(ModelIr, ReferenceModels) {

@@ -1,4 +1,4 @@
-// config::read_references: the postures trajectory advancement moves between, from the
+// scenario::read_references: the postures trajectory advancement moves between, from the
 // planner's references file (host/planner/README.md); every bad file is one error line.
 #include <gtest/gtest.h>
 
@@ -10,13 +10,13 @@
 
 #include <unistd.h>
 
-#include "ergolift/codegen/scenario.hpp"
-#include "ergolift/config/references.hpp"
+#include "ergolift/scenario/scenario.hpp"
+#include "ergolift/scenario/references.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using ergolift::config::read_references;
+using ergolift::scenario::read_references;
 
 const std::vector<std::string_view> kJoints = {"l_elbow", "r_elbow"};
 
@@ -69,7 +69,7 @@ TEST(References, EveryBadFileIsOneLineNamingTheFileTheFieldAndTheValue) {
     try {
       (void)read_references(p.string(), kJoints);
       ADD_FAILURE() << "accepted: " << c.text;
-    } catch (const ergolift::codegen::InputError& e) {
+    } catch (const ergolift::ergolift::InputError& e) {
       const std::string what = e.what();
       EXPECT_EQ(what.rfind(p.string() + c.message, 0), 0u) << what;
       EXPECT_EQ(what.find('\n'), std::string::npos) << what;
@@ -78,7 +78,7 @@ TEST(References, EveryBadFileIsOneLineNamingTheFileTheFieldAndTheValue) {
   try {
     (void)read_references("/nonexistent/references.yaml", kJoints);
     ADD_FAILURE() << "accepted a missing file";
-  } catch (const ergolift::codegen::InputError& e) {
+  } catch (const ergolift::ergolift::InputError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/references.yaml: cannot open the references file");
   }
   fs::remove_all(fs::temp_directory_path() / ("ergolift_refs_" + std::to_string(::getpid())));

@@ -12,8 +12,8 @@ using namespace ergolift;
 using S = gen::paper::Scenario;
 
 TEST(ControllerAllocation, NoHeapInHundredThousandTicks) {
-  const codegen::Scenario scenario =
-      codegen::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml");
+  const scenario::Scenario scenario =
+      scenario::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml");
   auto scene = config::StandingScene<S>::make(scenario);
   auto controller = std::make_unique<control::CollaborativeController<S>>();
   ASSERT_EQ(controller->configure(scene.parameters), control::ControllerStatus::ok);

@@ -24,7 +24,7 @@ class ControllerTest : public ::testing::Test {
   static constexpr int nf = Sizes::n_wrench;
 
   void SetUp() override {
-    scenario_ = codegen::load_scenario(Setup::scenario());
+    scenario_ = scenario::load_scenario(Setup::scenario());
     scene_ = config::StandingScene<S>::make(scenario_, Setup::robot_arms(), Setup::human_arms(), 0.55);
     controller_ = std::make_unique<Controller>();
     ASSERT_EQ(controller_->configure(scene_.parameters), control::ControllerStatus::ok);
@@ -34,12 +34,12 @@ class ControllerTest : public ::testing::Test {
   // The scenario with parameters.<key> set to `value` is refused by the parameter reader with
   // one line naming the file, the key and `message`.
   void expect_parameter_refused(const std::string& key, double value, const std::string& message) {
-    codegen::Scenario s = scenario_;
+    scenario::Scenario s = scenario_;
     s.parameters[key] = {value};
     try {
       (void)config::controller_parameters<S>(s, {scene_.inputs.q_robot.s});
       ADD_FAILURE() << key << ": accepted " << value;
-    } catch (const codegen::InputError& e) {
+    } catch (const ergolift::InputError& e) {
       const std::string what = e.what();
       EXPECT_NE(what.find(s.path + ": parameters." + key + ": " + message + " ("), std::string::npos)
           << what;
@@ -82,7 +82,7 @@ class ControllerTest : public ::testing::Test {
     return controller_->problem().objective(f);
   }
 
-  codegen::Scenario scenario_;
+  scenario::Scenario scenario_;
   config::StandingScene<S> scene_;
   std::unique_ptr<Controller> controller_;
   typename Controller::Outputs out_;

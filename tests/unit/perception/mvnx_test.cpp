@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "ergolift/perception/input_error.hpp"
+#include "ergolift/input_error.hpp"
 #include "ergolift/perception/mvnx.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 
 #include "ergolift/gen/paper/human/model.hpp"
 #include "ergolift/perception/human_estimator.hpp"
-#include "ergolift/perception/input_error.hpp"
+#include "ergolift/input_error.hpp"
 #include "ergolift/perception/recording.hpp"
 #include "ergolift/perception/sample_checks.hpp"
 #include "ergolift/perception/synthetic.hpp"

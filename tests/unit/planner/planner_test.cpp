@@ -27,13 +27,13 @@ using Reference = gen::plan_reference::Scenario;
 
 const std::string kPaper = std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml";
 
-codegen::Scenario paper_scenario() { return codegen::load_scenario(kPaper); }
+scenario::Scenario paper_scenario() { return scenario::load_scenario(kPaper); }
 
 // Worst violation of a posture's constraints, recomputed from the posture alone with the
 // kernels: feet flat at the layout's floor poses, hands at the handles, joint limits, static
 // equilibrium of both agents and the box, every wrench inside its cone, efforts.
 template <class S>
-double independent_residual(PosturePlanner<S>& planner, const codegen::Scenario& sc,
+double independent_residual(PosturePlanner<S>& planner, const scenario::Scenario& sc,
                             const Posture& p, std::string* what = nullptr) {
   double worst = 0.0;
   auto consider = [&](double v, const std::string& name) {
@@ -210,7 +210,7 @@ void expect_exact_reduced_gradient(PosturePlanner<S>& planner, const Posture& p)
 
 // A short sweep on the paper scenario, shared by the tests below (solved once).
 struct PaperSweep {
-  codegen::Scenario scenario = paper_scenario();
+  scenario::Scenario scenario = paper_scenario();
   PosturePlanner<Paper> planner{scenario, PlannerSettings{}};
   std::vector<Posture> postures = planner::sweep(planner, {0.35, 0.55, 0.75});
 };
@@ -235,7 +235,7 @@ TEST(PlannerPaper, EveryPostureSatisfiesItsConstraints) {
 // The person's static torque norm in posture p when the robot lets go: each hand carries half
 // of the box's weight plus the minimum compression, the feet take what is left (minimum-norm
 // wrenches that balance the base).
-double holding_alone_torque_norm(const codegen::Scenario& sc, const Posture& p) {
+double holding_alone_torque_norm(const scenario::Scenario& sc, const Posture& p) {
   using M = Paper::Human;
   rbd::Configuration<M> q;
   q.p_IB = p.X_IB_human.translation();
@@ -328,7 +328,7 @@ double largest_joint_step(const std::vector<Posture>& postures) {
 // branch near the top (the paper scenario: 0.84 against 2.79 rad; the arms still wander along
 // flat directions of the cost), at a higher cost where the default found a cheaper branch.
 TEST(PlannerPaper, ContinuationSweepStaysOnOneBranch) {
-  const codegen::Scenario sc = paper_scenario();
+  const scenario::Scenario sc = paper_scenario();
   PosturePlanner<Paper> planner(sc, PlannerSettings{});
   std::vector<double> heights;
   for (int k = 0; k < 10; ++k) heights.push_back(0.35 + 0.4 * k / 9.0);
@@ -353,7 +353,7 @@ TEST(PlannerPaper, ContinuationSweepStaysOnOneBranch) {
 }
 
 TEST(PlannerPaper, ColdSolveOptimisesFromItsFeasibleStart) {
-  const codegen::Scenario sc = paper_scenario();
+  const scenario::Scenario sc = paper_scenario();
   PosturePlanner<Paper> planner(sc, PlannerSettings{});
   for (double h : {0.35, 0.55}) {
     const planner::PostureResult r = planner.solve(h);
@@ -437,7 +437,7 @@ TEST(PlanCommand, BadArgumentsNameTheOption) {
 
 // The reference models: iCub 3 and the 48-DoF human with the authors' box.
 TEST(PlannerReference, GradientsAndPosturesSatisfyTheirConstraints) {
-  const codegen::Scenario sc = codegen::load_scenario(ERGOLIFT_PLAN_REFERENCE_SCENARIO);
+  const scenario::Scenario sc = scenario::load_scenario(ERGOLIFT_PLAN_REFERENCE_SCENARIO);
   PosturePlanner<Reference> planner(sc, PlannerSettings{});
   expect_exact_gradients(planner, 2);
   const std::vector<Posture> postures = planner::sweep(planner, {0.45, 0.65});

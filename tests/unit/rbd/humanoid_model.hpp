@@ -5,7 +5,7 @@
 // plausible but not those of a real robot; used for benchmarks and allocation tests.
 #include <array>
 
-#include "ergolift/rbd/model.hpp"
+#include "ergolift/contract/model.hpp"
 
 namespace ergolift::rbd::test_models {
 namespace humanoid_detail {

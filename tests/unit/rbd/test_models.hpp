@@ -2,7 +2,7 @@
 // Hand-written models in the format of the generated ones (ergolift/rbd/model.hpp).
 #include <array>
 
-#include "ergolift/rbd/model.hpp"
+#include "ergolift/contract/model.hpp"
 
 namespace ergolift::rbd::test_models {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ergolift/rbd/model.hpp"
+#include "ergolift/contract/model.hpp"
 
 namespace ergolift::codegen {
 

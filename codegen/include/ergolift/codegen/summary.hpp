@@ -4,11 +4,11 @@
 #include <vector>
 
 #include "ergolift/codegen/model_ir.hpp"
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 
 namespace ergolift::codegen {
 
-void print_summary(std::ostream& out, const Scenario& scenario,
+void print_summary(std::ostream& out, const scenario::Scenario& scenario,
                    const std::vector<ModelIR>& models);
 
 }  // namespace ergolift::codegen

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 
 namespace ergolift::sim {
 
@@ -83,19 +83,19 @@ RecordedMotion::RecordedMotion(const std::string& path, const std::vector<std::s
                                const HumanPose& rest)
     : rest_(rest) {
   std::ifstream in(path);
-  if (!in) throw codegen::InputError(path + ": cannot open the motion file");
+  if (!in) throw ergolift::InputError(path + ": cannot open the motion file");
   std::string line;
-  if (!std::getline(in, line)) throw codegen::InputError(path + ":1: empty motion file");
+  if (!std::getline(in, line)) throw ergolift::InputError(path + ":1: empty motion file");
   std::vector<int> column;  // joint index per column after time
   {
     std::stringstream ss(line);
     std::string name;
     std::getline(ss, name, ',');
-    if (name != "time") throw codegen::InputError(path + ":1: the first column must be 'time'");
+    if (name != "time") throw ergolift::InputError(path + ":1: the first column must be 'time'");
     while (std::getline(ss, name, ',')) {
       const auto it = std::find(joints.begin(), joints.end(), name);
       if (it == joints.end())
-        throw codegen::InputError(path + ":1: '" + name + "' is not a joint of the person's model");
+        throw ergolift::InputError(path + ":1: '" + name + "' is not a joint of the person's model");
       column.push_back(static_cast<int>(it - joints.begin()));
     }
   }
@@ -112,21 +112,21 @@ RecordedMotion::RecordedMotion(const std::string& path, const std::vector<std::s
         v.push_back(std::stod(cell, &used));
         if (used != cell.size()) throw std::invalid_argument(cell);
       } catch (const std::exception&) {
-        throw codegen::InputError(path + ":" + std::to_string(n) + ": '" + cell + "' is not a number");
+        throw ergolift::InputError(path + ":" + std::to_string(n) + ": '" + cell + "' is not a number");
       }
     }
     if (v.size() != column.size() + 1)
-      throw codegen::InputError(path + ":" + std::to_string(n) + ": " + std::to_string(v.size()) +
+      throw ergolift::InputError(path + ":" + std::to_string(n) + ": " + std::to_string(v.size()) +
                                 " values, the header has " + std::to_string(column.size() + 1));
     if (time_.empty() ? v[0] != 0.0 : !(v[0] > time_.back()))
-      throw codegen::InputError(path + ":" + std::to_string(n) + ": time " + cell +
+      throw ergolift::InputError(path + ":" + std::to_string(n) + ": time " + cell +
                                 " must start at 0 and increase");
     Eigen::VectorXd s = rest.s;
     for (std::size_t k = 0; k < column.size(); ++k) s(column[k]) = v[k + 1];
     time_.push_back(v[0]);
     s_.push_back(s);
   }
-  if (time_.size() < 2) throw codegen::InputError(path + ": the motion needs at least two samples");
+  if (time_.size() < 2) throw ergolift::InputError(path + ": the motion needs at least two samples");
 }
 
 HumanPose RecordedMotion::at(double t) const {

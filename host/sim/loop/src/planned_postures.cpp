@@ -5,13 +5,13 @@
 #include <cmath>
 #include <Eigen/Geometry>
 
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 #include "ergolift/yaml/field_reader.hpp"
 
 namespace ergolift::sim {
 namespace {
 
-using Reader = yaml::FieldReader<codegen::InputError>;
+using Reader = yaml::FieldReader<ergolift::InputError>;
 
 Eigen::Vector3d vector3(const Reader& r, const YAML::Node& node, const std::string& field) {
   if (!node.IsSequence() || node.size() != 3) r.fail(node, field, "expected [x, y, z]");

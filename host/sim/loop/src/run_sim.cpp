@@ -7,8 +7,8 @@
 #include <sstream>
 #include <string>
 
-#include "ergolift/codegen/scenario.hpp"
-#include "ergolift/platform/atomic_file.hpp"
+#include "ergolift/scenario/scenario.hpp"
+#include "ergolift/scenario/atomic_file.hpp"
 #include "ergolift/sim/simulation.hpp"
 
 namespace ergolift::sim {
@@ -59,7 +59,7 @@ constexpr const char* kUsage =
 // Writes `text` to `path` through a temporary file in the same folder.
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::string error;
-  if (!platform::write_file_atomically(path.string(), text, error)) throw std::runtime_error(error);
+  if (!ergolift::write_file_atomically(path.string(), text, error)) throw std::runtime_error(error);
 }
 
 }  // namespace
@@ -189,7 +189,7 @@ int run_sim(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
       const std::string a = argv[i];
       auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw codegen::InputError(a + ": missing value");
+        if (i + 1 >= argc) throw ergolift::InputError(a + ": missing value");
         return argv[++i];
       };
       auto number = [&](const std::string& v) {
@@ -200,7 +200,7 @@ int run_sim(int argc, char** argv) {
         } catch (const std::exception&) {
           used = 0;
         }
-        if (used != v.size() || !std::isfinite(x)) throw codegen::InputError(a + ": '" + v + "' is not a number");
+        if (used != v.size() || !std::isfinite(x)) throw ergolift::InputError(a + ": '" + v + "' is not a number");
         return x;
       };
       if (a == "--help" || a == "-h") {
@@ -215,7 +215,7 @@ int run_sim(int argc, char** argv) {
       } else if (a == "--planned-subdivisions") {
         const double n = number(value());
         if (!(n >= 1 && n <= 31 && n == std::floor(n)))
-          throw codegen::InputError("--planned-subdivisions: must be a whole number from 1 to 31");
+          throw ergolift::InputError("--planned-subdivisions: must be a whole number from 1 to 31");
         opt.planned_subdivisions = static_cast<int>(n);
       } else if (a == "--out") {
         out_dir = value();
@@ -223,58 +223,58 @@ int run_sim(int argc, char** argv) {
         json = true;
       } else if (a == "--duration") {
         opt.duration = number(value());
-        if (!(opt.duration > 0)) throw codegen::InputError("--duration: must be positive");
+        if (!(opt.duration > 0)) throw ergolift::InputError("--duration: must be positive");
       } else if (a == "--robot-heights" || a == "--human-heights") {
         const std::string v = value();
         const auto comma = v.find(',');
-        if (comma == std::string::npos) throw codegen::InputError(a + ": expected LOW,HIGH");
+        if (comma == std::string::npos) throw ergolift::InputError(a + ": expected LOW,HIGH");
         double* h = a == "--robot-heights" ? opt.robot_heights : opt.human_heights;
         h[0] = number(v.substr(0, comma));
         h[1] = number(v.substr(comma + 1));
-        if (!(h[0] > 0 && h[1] > h[0])) throw codegen::InputError(a + ": expected 0 < LOW < HIGH");
+        if (!(h[0] > 0 && h[1] > h[0])) throw ergolift::InputError(a + ": expected 0 < LOW < HIGH");
         // The person then stands at those hand heights instead of holding the handles.
         if (a == "--human-heights") opt.human_at_handles = false;
       } else if (a == "--advancement-gain") {
         opt.advancement_gain = number(value());
-        if (opt.advancement_gain < 0) throw codegen::InputError("--advancement-gain: must not be negative");
+        if (opt.advancement_gain < 0) throw ergolift::InputError("--advancement-gain: must not be negative");
       } else if (a == "--human-weld-timeconst") {
         opt.human_weld_timeconst = number(value());
         if (!(opt.human_weld_timeconst >= 0.002))
-          throw codegen::InputError("--human-weld-timeconst: must be at least 0.002 s (two steps)");
+          throw ergolift::InputError("--human-weld-timeconst: must be at least 0.002 s (two steps)");
       } else if (a == "--drives") {
         opt.drives = value();
         if (opt.drives != "none" && opt.drives != "memory" && opt.drives.rfind("udp:", 0) != 0)
-          throw codegen::InputError("--drives: '" + opt.drives + "' is none, memory or udp:LOCAL:PEER");
+          throw ergolift::InputError("--drives: '" + opt.drives + "' is none, memory or udp:LOCAL:PEER");
       } else if (a == "--sensors") {
         opt.sensors = value();
       } else if (a == "--record-trace") {
         opt.trace_dir = value();
       } else if (a == "--robot-reach") {
         const std::string v = value();
-        if (v != "whole-body" && v != "arms") throw codegen::InputError("--robot-reach: '" + v + "' is whole-body or arms");
+        if (v != "whole-body" && v != "arms") throw ergolift::InputError("--robot-reach: '" + v + "' is whole-body or arms");
         opt.robot_whole_body = v == "whole-body";
       } else if (a == "--robot-stand-height") {
         opt.robot_stand_height = number(value());
-        if (!(opt.robot_stand_height > 0)) throw codegen::InputError("--robot-stand-height: must be positive");
+        if (!(opt.robot_stand_height > 0)) throw ergolift::InputError("--robot-stand-height: must be positive");
       } else if (a == "--robot-trunk-weights") {
         const std::string v = value();
         const auto comma = v.find(',');
-        if (comma == std::string::npos) throw codegen::InputError(a + ": expected SQUAT,PATH");
+        if (comma == std::string::npos) throw ergolift::InputError(a + ": expected SQUAT,PATH");
         opt.robot_squat_trunk_weight = number(v.substr(0, comma));
         opt.robot_path_trunk_weight = number(v.substr(comma + 1));
         if (!(opt.robot_squat_trunk_weight > 0 && opt.robot_path_trunk_weight > 0))
-          throw codegen::InputError(a + ": the weights must be positive");
+          throw ergolift::InputError(a + ": the weights must be positive");
       } else if (a == "--robot-elbow-margin") {
         opt.robot_elbow_margin = number(value());
-        if (opt.robot_elbow_margin < 0) throw codegen::InputError("--robot-elbow-margin: must not be negative");
+        if (opt.robot_elbow_margin < 0) throw ergolift::InputError("--robot-elbow-margin: must not be negative");
       } else if (a == "--reference-postures") {
         const double n = number(value());
         if (!(n >= 2 && n <= 32 && n == std::floor(n)))
-          throw codegen::InputError("--reference-postures: must be a whole number from 2 to 32");
+          throw ergolift::InputError("--reference-postures: must be a whole number from 2 to 32");
         opt.reference_postures = static_cast<int>(n);
       } else if (a == "--log-every") {
         const double n = number(value());
-        if (!(n >= 1 && n == std::floor(n))) throw codegen::InputError("--log-every: must be a whole number of ticks, at least 1");
+        if (!(n >= 1 && n == std::floor(n))) throw ergolift::InputError("--log-every: must be a whole number of ticks, at least 1");
         opt.log_every = static_cast<int>(n);
       } else if (a == "--no-plots") {
         plots = false;
@@ -285,22 +285,22 @@ int run_sim(int argc, char** argv) {
       } else if (a == "--shoe-noise") {
         const std::string v = value();
         const auto comma = v.find(',');
-        if (comma == std::string::npos) throw codegen::InputError("--shoe-noise: expected N,NM");
+        if (comma == std::string::npos) throw ergolift::InputError("--shoe-noise: expected N,NM");
         opt.shoe_force_noise = number(v.substr(0, comma));
         opt.shoe_moment_noise = number(v.substr(comma + 1));
         if (opt.shoe_force_noise < 0 || opt.shoe_moment_noise < 0)
-          throw codegen::InputError("--shoe-noise: must not be negative");
+          throw ergolift::InputError("--shoe-noise: must not be negative");
       } else {
-        throw codegen::InputError("unknown argument '" + a + "' (see --help)");
+        throw ergolift::InputError("unknown argument '" + a + "' (see --help)");
       }
     }
-    if (opt.scenario.empty()) throw codegen::InputError("--scenario: no scenario file given");
+    if (opt.scenario.empty()) throw ergolift::InputError("--scenario: no scenario file given");
     if (opt.drives.rfind("udp:", 0) == 0 && opt.sensors.empty())
-      throw codegen::InputError("--drives udp: needs --sensors udp:LOCAL:PEER");
+      throw ergolift::InputError("--drives udp: needs --sensors udp:LOCAL:PEER");
     std::filesystem::create_directories(out_dir);
     opt.references_out = (std::filesystem::path(out_dir) / "references.yaml").string();
     if (opt.motion != "lift" && opt.motion != "updown" && !std::filesystem::exists(opt.motion))
-      throw codegen::InputError("--motion: '" + opt.motion + "' is neither lift, updown nor a file");
+      throw ergolift::InputError("--motion: '" + opt.motion + "' is neither lift, updown nor a file");
     std::vector<SimSample> log;
     const bool tty = isatty(fileno(stderr));
     const SimReport r = run_paper_simulation(opt, &log, [&](double t, double d, const SimSample& s) {

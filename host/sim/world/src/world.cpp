@@ -51,7 +51,7 @@ void insert_in_body(std::string& xml, const std::string& name, const std::string
 
 }  // namespace
 
-World::World(const codegen::Scenario& scenario, const std::vector<codegen::ModelIR>& irs,
+World::World(const scenario::Scenario& scenario, const std::vector<codegen::ModelIR>& irs,
              const WorldInitialState& initial, const WorldOptions& opt) {
   // The robot starts pressed a hair into the ground: a sole resting exactly on it can be
   // 1e-16 m above it in floating point, and then MuJoCo finds no contact in the first step.
@@ -82,7 +82,7 @@ World::World(const codegen::Scenario& scenario, const std::vector<codegen::Model
   std::vector<int> human_grasps;
   for (int i = 0; i < static_cast<int>(scenario.contacts.size()); ++i) {
     const auto& c = scenario.contacts[i];
-    if (c.kind == codegen::ContactKind::grasp && c.agent == "human") human_grasps.push_back(i);
+    if (c.kind == control::ContactKind::grasp && c.agent == "human") human_grasps.push_back(i);
   }
   if (init.X_I_human_hand.size() != human_grasps.size())
     throw std::invalid_argument("world: initial state has " +
@@ -102,7 +102,7 @@ World::World(const codegen::Scenario& scenario, const std::vector<codegen::Model
   std::string xml = doc.xml;
   for (int i = 0; i < static_cast<int>(scenario.contacts.size()); ++i) {
     const auto& c = scenario.contacts[i];
-    if (c.kind != codegen::ContactKind::foot) continue;
+    if (c.kind != control::ContactKind::foot) continue;
     if (c.agent != "robot") continue;  // the person's feet are not simulated
     const int f = robot.find_frame(c.frame);
     if (f < 0) throw std::invalid_argument("world: contacts." + c.name + ": no robot frame " + c.frame);
@@ -166,7 +166,7 @@ World::World(const codegen::Scenario& scenario, const std::vector<codegen::Model
     int human_k = 0;
     for (int i = 0; i < static_cast<int>(scenario.contacts.size()); ++i) {
       const auto& c = scenario.contacts[i];
-      if (c.kind != codegen::ContactKind::grasp) continue;
+      if (c.kind != control::ContactKind::grasp) continue;
       const int fo = object.find_frame(c.other_frame);
       if (fo < 0)
         throw std::invalid_argument("world: contacts." + c.name + ": no object frame " + c.other_frame);

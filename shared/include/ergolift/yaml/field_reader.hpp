@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace ergolift::yaml {
 
@@ -83,6 +84,20 @@ class FieldReader {
       fail(node, field, "expected true or false, got '" +
                             (node.IsScalar() ? node.Scalar() : std::string("(not a scalar)")) + "'");
     return value;
+  }
+
+  // A number or a list of numbers.
+  [[nodiscard]] std::vector<double> numbers(const YAML::Node& node, const std::string& field) const {
+    std::vector<double> values;
+    if (node.IsScalar()) {
+      values.push_back(number(node, field));
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i)
+        values.push_back(number(node[i], field + "[" + std::to_string(i) + "]"));
+    } else {
+      fail(node, field, "expected a number or a list of numbers");
+    }
+    return values;
   }
 
  private:

@@ -13,7 +13,7 @@
 
 #include <Eigen/Geometry>
 
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 #include "ergolift/config/controller_config.hpp"
 #include "ergolift/control/controller.hpp"
 
@@ -186,9 +186,10 @@ struct StandingScene {
   }
 
   // The scene: robot on the −x side facing +x, the person on the +x side facing −x.
-  static StandingScene make(const codegen::Scenario& scenario, const ArmJoints& robot_arms,
-                           const ArmJoints& human_arms, double box_height,
-                           double robot_elbow_margin = 0.0) {
+  // `parameters` are the controller's, whose one reference posture becomes the robot's.
+  static StandingScene make(const control::ControllerParameters<S>& parameters,
+                            const ArmJoints& robot_arms, const ArmJoints& human_arms,
+                            double box_height, double robot_elbow_margin = 0.0) {
     StandingScene scene;
     auto& in = scene.inputs;
     in.q_robot = reach<Robot>(robot_arms, control::Agent::robot, 0.25, box_height, robot_elbow_margin);
@@ -225,14 +226,21 @@ struct StandingScene {
     int shoe = 0;
     for (const auto& c : S::contacts)
       if (c.agent == control::Agent::human && c.kind == control::ContactKind::foot)
-        in.shoe_wrenches(6 * shoe++ + 2) = Human::total_mass * 9.81 / feet;
-    std::vector<Eigen::VectorXd> postures{in.q_robot.s};
-    scene.parameters = controller_parameters<S>(scenario, postures);
+        in.shoe_wrenches(6 * shoe++ + 2) = Human::total_mass * -Human::gravity[2] / feet;
+    scene.parameters = parameters;
+    set_postures(scene.parameters, {in.q_robot.s}, "(standing scene)");
     scene.rest = in;
     return scene;
   }
 
-  static StandingScene make(const codegen::Scenario& scenario, double box_height = 0.55,
+  static StandingScene make(const scenario::Scenario& scenario, const ArmJoints& robot_arms,
+                            const ArmJoints& human_arms, double box_height,
+                            double robot_elbow_margin = 0.0) {
+    return make(controller_parameters<S>(scenario), robot_arms, human_arms, box_height,
+                robot_elbow_margin);
+  }
+
+  static StandingScene make(const scenario::Scenario& scenario, double box_height = 0.55,
                            double robot_elbow_margin = 0.0) {
     return make(scenario, find_arm_joints<Robot>(), find_arm_joints<Human>(), box_height,
                 robot_elbow_margin);

@@ -11,19 +11,13 @@
 // (8). Row 16 is the minimum normal force (unilaterality with a margin; for a grasp, the
 // compression into the object). Rows 17-18 bound the yaw torque by a torsional friction
 // coefficient, as the authors' controller does.
+// The number of rows (kConeRows) and the parameters (ConeParameters, from a contact's
+// description by cone_parameters()) are the runtime contract's: ergolift/contract/contacts.hpp.
 #include <Eigen/Core>
 
+#include "ergolift/contract/contacts.hpp"
+
 namespace ergolift::control {
-
-inline constexpr int kConeRows = 19;
-
-struct ConeParameters {
-  double friction = 1.0 / 3.0;             // mu
-  double torsional_friction = 1.0 / 75.0;  // |tau_z| <= mu_t f_z (m)
-  double min_normal_force = 10.0;          // N
-  double x_min = -0.07, x_max = 0.12;      // centre-of-pressure rectangle (m)
-  double y_min = -0.045, y_max = 0.05;
-};
 
 using ConeMatrix = Eigen::Matrix<double, kConeRows, 6>;
 using ConeVector = Eigen::Matrix<double, kConeRows, 1>;

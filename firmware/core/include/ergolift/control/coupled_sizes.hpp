@@ -6,7 +6,8 @@
 #include <Eigen/Core>
 
 #include "ergolift/control/contact_cone.hpp"
-#include "ergolift/control/topology.hpp"
+#include "ergolift/contract/contacts.hpp"
+#include "ergolift/contract/qp_sizes.hpp"
 
 namespace ergolift::control {
 
@@ -27,9 +28,14 @@ struct CoupledSizes {
   static constexpr int nj_human = Human::n_joints;
   static constexpr int n_torques = nj_robot + nj_human;
   static constexpr int n_contacts = S::n_contacts;
-  static constexpr int n_wrench = 6 * n_contacts;
-  static constexpr int n_equalities = 18;  // robot momentum, human momentum, object pose
-  static constexpr int n_inequalities = kConeRows * n_contacts;
+  // The QP's sizes as the generator emitted them (contract/qp_sizes.hpp).
+  static constexpr int n_wrench = S::qp_variables;
+  static constexpr int n_equalities = S::qp_equalities;  // robot momentum, human momentum, object pose
+  static constexpr int n_inequalities = S::qp_inequalities;
+  static_assert(n_wrench == qp_sizes(n_contacts).variables &&
+                    n_equalities == qp_sizes(n_contacts).equalities &&
+                    n_inequalities == qp_sizes(n_contacts).inequalities,
+                "the generated scenario's QP sizes are not the controller's: regenerate it");
 
   static constexpr int count(Agent a) {
     int n = 0;

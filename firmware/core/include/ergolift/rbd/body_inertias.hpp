@@ -12,7 +12,7 @@
 
 #include <Eigen/Core>
 
-#include "ergolift/rbd/model.hpp"
+#include "ergolift/contract/model.hpp"
 #include "ergolift/rbd/model_traits.hpp"
 #include "ergolift/rbd/types.hpp"
 

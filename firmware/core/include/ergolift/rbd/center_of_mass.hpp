@@ -2,7 +2,7 @@
 // Centre of mass of the whole model in the inertial frame.
 #include <Eigen/Core>
 
-#include "ergolift/rbd/model.hpp"
+#include "ergolift/contract/model.hpp"
 #include "ergolift/rbd/model_traits.hpp"
 #include "ergolift/rbd/types.hpp"
 

@@ -9,7 +9,7 @@
 
 #include "ergolift/rbd/body_inertias.hpp"
 #include "ergolift/rbd/crba.hpp"
-#include "ergolift/rbd/model.hpp"
+#include "ergolift/contract/model.hpp"
 #include "ergolift/rbd/model_traits.hpp"
 #include "ergolift/rbd/types.hpp"
 #include "ergolift/rbd/velocity_kinematics.hpp"

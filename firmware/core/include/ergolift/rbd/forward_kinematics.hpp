@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "ergolift/rbd/joint_trigonometry.hpp"
-#include "ergolift/rbd/model.hpp"
+#include "ergolift/contract/model.hpp"
 #include "ergolift/rbd/model_traits.hpp"
 #include "ergolift/rbd/types.hpp"
 

@@ -4,7 +4,7 @@
 // columns of the joints between the base and the frame's body are nonzero.
 #include <Eigen/Core>
 
-#include "ergolift/rbd/model.hpp"
+#include "ergolift/contract/model.hpp"
 #include "ergolift/rbd/model_traits.hpp"
 #include "ergolift/rbd/types.hpp"
 

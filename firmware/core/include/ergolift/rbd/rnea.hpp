@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "ergolift/rbd/body_inertias.hpp"
-#include "ergolift/rbd/model.hpp"
+#include "ergolift/contract/model.hpp"
 #include "ergolift/rbd/model_traits.hpp"
 #include "ergolift/rbd/types.hpp"
 #include "ergolift/rbd/velocity_kinematics.hpp"

@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-#include "ergolift/rbd/model.hpp"
+#include "ergolift/contract/model.hpp"
 
 namespace ergolift::rbd {
 

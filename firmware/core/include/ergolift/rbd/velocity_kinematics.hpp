@@ -3,7 +3,7 @@
 // ws.omega[b] and ws.v_B[b] (velocity of the point of body b that is at B).
 #include <Eigen/Core>
 
-#include "ergolift/rbd/model.hpp"
+#include "ergolift/contract/model.hpp"
 #include "ergolift/rbd/model_traits.hpp"
 #include "ergolift/rbd/types.hpp"
 

@@ -37,7 +37,7 @@ bool read_cycles(const std::string& path, const std::vector<std::string>& names,
 std::string format_cycles(const std::vector<std::string>& names, const std::vector<CycleRow>& rows);
 
 // The robot's reference postures as a references file (only the robot's joints: the format
-// of models/scenarios/README.md that config::read_references reads).
+// of models/scenarios/README.md that scenario::read_references reads).
 std::string format_robot_references(const std::vector<std::string>& joints,
                                     const std::vector<Eigen::VectorXd>& postures);
 

@@ -20,7 +20,7 @@
 
 #include "ergolift/msg/human_state.hpp"
 #include "ergolift/perception/dynamical_ik.hpp"
-#include "ergolift/perception/input_error.hpp"
+#include "ergolift/input_error.hpp"
 #include "ergolift/perception/recording.hpp"
 #include "ergolift/perception/sample_checks.hpp"
 #include "ergolift/rbd/center_of_mass.hpp"

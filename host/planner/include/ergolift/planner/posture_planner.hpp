@@ -30,9 +30,9 @@
 #include <string>
 #include <vector>
 
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 #include "ergolift/control/contact_cone.hpp"
-#include "ergolift/control/topology.hpp"
+#include "ergolift/contract/contacts.hpp"
 #include "ergolift/planner/static_agent.hpp"
 #include "ergolift/planner/static_wrench_qp.hpp"
 #include "ergolift/rbd/center_of_mass.hpp"
@@ -101,28 +101,21 @@ class PosturePlanner {
   // rows before them are the poses of feet and hands.
   static constexpr int kEquilibriumRows = 18;
 
-  PosturePlanner(const codegen::Scenario& scenario, const PlannerSettings& settings)
+  PosturePlanner(const scenario::Scenario& scenario, const PlannerSettings& settings)
       : settings_(settings), gravity_(scenario.gravity) {
     if (static_cast<int>(scenario.contacts.size()) != nc)
-      throw codegen::InputError(scenario.path + ": contacts: " +
+      throw ergolift::InputError(scenario.path + ": contacts: " +
                                 std::to_string(scenario.contacts.size()) +
                                 " contacts where the kernels have " + std::to_string(nc));
     for (int i = 0; i < nc; ++i) {
       const auto& c = scenario.contacts[i];
       if (c.name != S::contact_names[i])
-        throw codegen::InputError(scenario.path + ": contacts[" + std::to_string(i) + "].name: '" +
+        throw ergolift::InputError(scenario.path + ": contacts[" + std::to_string(i) + "].name: '" +
                                   c.name + "' where the kernels have '" +
                                   std::string(S::contact_names[i]) + "'");
-      control::ConeParameters p{c.friction, c.torsional_friction, c.min_normal_force,
-                                c.sole_x[0],  c.sole_x[1],          c.sole_y[0],
-                                c.sole_y[1]};
-      control::contact_cone(p, cone_local_[i], cone_d_[i]);
-      if (c.kind == codegen::ContactKind::grasp)
-        R_handle_cone_[i] = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), -c.normal)
-                                .toRotationMatrix();
-      else
-        R_handle_cone_[i].setIdentity();
-      point_hold_[i] = c.kind == codegen::ContactKind::grasp && c.point_hold;
+      control::contact_cone(control::cone_parameters(c), cone_local_[i], cone_d_[i]);
+      R_handle_cone_[i] = control::R_handle_cone(c);
+      point_hold_[i] = c.kind == control::ContactKind::grasp && c.point_hold;
       const auto& t = S::contacts[i];
       agent_index_[i] = t.agent == control::Agent::robot ? robot_.add_contact(t.frame)
                                                           : human_.add_contact(t.frame);
@@ -131,7 +124,7 @@ class PosturePlanner {
       if (scenario.parameters.count(key)) {
         const double v = scenario.parameter(key);
         if (!(v >= 0.0) || !std::isfinite(v))
-          throw codegen::InputError(scenario.path + ": parameters." + key + ": " +
+          throw ergolift::InputError(scenario.path + ": parameters." + key + ": " +
                                     std::to_string(v) + " is not a non-negative weight");
         (std::string(key).find("robot") != std::string::npos ? settings_.torque_weight_robot
                                                              : settings_.torque_weight_human) = v;

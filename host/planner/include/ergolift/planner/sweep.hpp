@@ -171,7 +171,7 @@ void named(std::ostream& o, const char* indent, const std::array<std::string_vie
 }  // namespace detail
 
 // Writes the references file atomically (a temporary file in the same folder, then renamed).
-// Throws codegen::InputError when the file cannot be written.
+// Throws ergolift::InputError when the file cannot be written.
 template <class S>
 void write_references(const std::string& path, const std::string& scenario_path,
                       const PlannerSettings& settings, const std::vector<Posture>& postures) {
@@ -213,20 +213,20 @@ void write_references(const std::string& path, const std::string& scenario_path,
   tmp += ".tmp";
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw codegen::InputError(path + ": cannot write the references file");
+    if (!f) throw ergolift::InputError(path + ": cannot write the references file");
     f << o.str();
     f.close();
     if (!f) {
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
-      throw codegen::InputError(path + ": cannot write the references file");
+      throw ergolift::InputError(path + ": cannot write the references file");
     }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, target, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    throw codegen::InputError(path + ": cannot write the references file (" + ec.message() + ")");
+    throw ergolift::InputError(path + ": cannot write the references file (" + ec.message() + ")");
   }
 }
 

@@ -12,7 +12,7 @@
 #include <stdexcept>
 
 #include "ergolift/codegen/ir_builder.hpp"
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 #include "ergolift/config/standing_scene.hpp"
 #include "ergolift/platform/drives_config.hpp"
 #include "ergolift/sim/human_motion.hpp"
@@ -174,12 +174,12 @@ struct ClosedLoop {
                        const config::ArmJoints& robot_arms = config::find_arm_joints<Robot>(),
                        const config::ArmJoints& human_arms = config::find_arm_joints<Human>()) {
     const auto wall0 = std::chrono::steady_clock::now();
-    const codegen::Scenario scenario = codegen::load_scenario(opt.scenario);
+    const scenario::Scenario scenario = scenario::load_scenario(opt.scenario);
     const std::vector<codegen::ModelIR> irs = codegen::build_scenario_ir(scenario);
     for (const auto& ir : irs)
       if ((ir.name == "robot" && ir.n_joints() != Robot::n_joints) ||
           (ir.name == "human" && ir.n_joints() != Human::n_joints))
-        throw codegen::InputError(opt.scenario + ": agents." + ir.name + ": " +
+        throw ergolift::InputError(opt.scenario + ": agents." + ir.name + ": " +
                                   std::to_string(ir.n_joints()) +
                                   " joints, the kernels were generated for another count");
     // Both agents stand at the box in a standing scene (config::StandingScene): at the low
@@ -250,7 +250,7 @@ struct ClosedLoop {
       p_box_high = planned.back().p_box;
       planned = refine_planned(planned, opt.planned_subdivisions);
       if (planned.size() > static_cast<std::size_t>(control::kMaxPostures))
-        throw codegen::InputError(opt.references_in + ": postures: " + std::to_string(planned.size()) +
+        throw ergolift::InputError(opt.references_in + ": postures: " + std::to_string(planned.size()) +
                                   " postures with their subdivisions, the controller takes at most " +
                                   std::to_string(control::kMaxPostures));
     }
@@ -365,7 +365,7 @@ struct ClosedLoop {
     if (!opt.references_out.empty()) {
       std::string error;
       const std::vector<std::string> names(Robot::joint_names.begin(), Robot::joint_names.end());
-      if (!platform::write_file_atomically(opt.references_out, rt::format_robot_references(names, postures), error))
+      if (!ergolift::write_file_atomically(opt.references_out, rt::format_robot_references(names, postures), error))
         throw std::runtime_error(error);
     }
 
@@ -376,12 +376,12 @@ struct ClosedLoop {
     std::int64_t can_time0_ns = 0;
     if (opt.drives != "none") {
       if (opt.drives != "memory" && opt.drives.rfind("udp:", 0) != 0)
-        throw codegen::InputError("--drives: '" + opt.drives + "' is none, memory or udp:LOCAL:PEER");
+        throw ergolift::InputError("--drives: '" + opt.drives + "' is none, memory or udp:LOCAL:PEER");
       if (opt.drives != "memory" && opt.advancement_gain >= 0.0)
-        throw codegen::InputError("--advancement-gain: ergolift-rt runs with the scenario's gain; "
+        throw ergolift::InputError("--advancement-gain: ergolift-rt runs with the scenario's gain; "
                                   "change it in the scenario for --drives udp");
       const platform::DrivesConfigResult drives = platform::load_drives_config(opt.scenario);
-      if (!drives.ok) throw codegen::InputError(drives.error);
+      if (!drives.ok) throw ergolift::InputError(drives.error);
       RobotComputerLinkOptions lo;
       lo.drives = opt.drives;
       lo.sensors = opt.sensors;
@@ -392,7 +392,7 @@ struct ClosedLoop {
       lo.startup_timeout_ms = opt.robot_computer_startup_ms;
       link = std::make_unique<RobotComputerLink<S>>(lo, drives.config, params);
     } else if (!opt.trace_dir.empty()) {
-      throw codegen::InputError("--record-trace: a trace records the robot computer's CAN traffic: use --drives memory");
+      throw ergolift::InputError("--record-trace: a trace records the robot computer's CAN traffic: use --drives memory");
     }
 
     auto in = std::make_unique<control::ControllerInputs<S>>();

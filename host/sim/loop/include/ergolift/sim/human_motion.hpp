@@ -67,7 +67,7 @@ class PathMotion final : public HumanMotion {
   std::vector<Eigen::Spline<double, 1>> splines_;
 };
 
-// A recorded file (format above). Throws codegen::InputError naming the file, the line and
+// A recorded file (format above). Throws ergolift::InputError naming the file, the line and
 // the field on bad input.
 class RecordedMotion final : public HumanMotion {
  public:

@@ -25,7 +25,7 @@ struct PlannedPosture {
 
 // Every posture, by joint name. The heights must rise evenly (the built-in motions travel the
 // postures as evenly spaced nodes of one path), with at least two of them. Throws
-// codegen::InputError with one line naming the file, the line, the field and the value.
+// ergolift::InputError with one line naming the file, the line, the field and the value.
 std::vector<PlannedPosture> read_planned_postures(const std::string& path,
                                                   const std::vector<std::string_view>& robot_joints,
                                                   const std::vector<std::string_view>& human_joints);

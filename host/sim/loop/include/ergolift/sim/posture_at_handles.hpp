@@ -23,7 +23,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
-#include "ergolift/control/topology.hpp"
+#include "ergolift/contract/contacts.hpp"
 #include "ergolift/rbd/algorithms.hpp"
 
 namespace ergolift::sim {

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "ergolift/platform/atomic_file.hpp"
+#include "ergolift/scenario/atomic_file.hpp"
 #include "ergolift/platform/candump_log.hpp"
 #include "ergolift/platform/memory_bus.hpp"
 #include "ergolift/platform/udp_socket.hpp"
@@ -46,7 +46,7 @@ class RobotComputerLink {
   using Inputs = control::ControllerInputs<S>;
   using Outputs = control::ControllerOutputs<S>;
 
-  // Throws codegen::InputError-like std::invalid_argument (bad options) or
+  // Throws ergolift::InputError-like std::invalid_argument (bad options) or
   // std::runtime_error (the sockets, the drives).
   RobotComputerLink(const RobotComputerLinkOptions& o, const platform::DrivesConfig& drives,
                     const control::ControllerParameters<S>& params)
@@ -145,8 +145,8 @@ class RobotComputerLink {
     const auto names = rt::value_names([&](auto f) { rt::visit_sensors<S>(in, f); });
     std::string error;
     if (!platform::write_candump(o_.trace_dir + "/can.log", recording_->log(), error) ||
-        !platform::write_file_atomically(o_.trace_dir + "/cycles.csv", rt::format_cycles(names, rows_), error) ||
-        !platform::write_file_atomically(o_.trace_dir + "/references.yaml",
+        !ergolift::write_file_atomically(o_.trace_dir + "/cycles.csv", rt::format_cycles(names, rows_), error) ||
+        !ergolift::write_file_atomically(o_.trace_dir + "/references.yaml",
                                          rt::format_robot_references(o_.references_joints, o_.references), error))
       throw std::runtime_error(error);
   }

@@ -20,7 +20,7 @@
 
 #include <Eigen/Dense>
 
-#include "ergolift/control/topology.hpp"
+#include "ergolift/contract/contacts.hpp"
 #include "ergolift/rbd/algorithms.hpp"
 #include "ergolift/sim/posture_at_handles.hpp"
 

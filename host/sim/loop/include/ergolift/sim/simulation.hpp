@@ -176,7 +176,7 @@ struct SimReport {
   double advancement_gain = 0.0;    // the value used
 };
 
-// Runs the paper scenario. Throws codegen::InputError / std::runtime_error on bad input.
+// Runs the paper scenario. Throws ergolift::InputError / std::runtime_error on bad input.
 // progress(t, duration) is called every 0.1 s of simulated time.
 SimReport run_paper_simulation(const SimOptions& options, std::vector<SimSample>* log = nullptr,
                                const std::function<void(double, double, const SimSample&)>& progress = {});

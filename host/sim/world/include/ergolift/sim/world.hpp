@@ -42,7 +42,7 @@
 #include <vector>
 
 #include "ergolift/codegen/model_ir.hpp"
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 #include "ergolift/sim/mujoco_model.hpp"
 
 namespace ergolift::sim {
@@ -98,7 +98,7 @@ class World {
  public:
   // irs: the scenario's IRs (codegen::build_scenario_ir); throws std::runtime_error or
   // std::invalid_argument naming what is wrong.
-  World(const codegen::Scenario& scenario, const std::vector<codegen::ModelIR>& irs,
+  World(const scenario::Scenario& scenario, const std::vector<codegen::ModelIR>& irs,
         const WorldInitialState& initial, const WorldOptions& options = {});
 
   const std::string& xml() const { return xml_; }

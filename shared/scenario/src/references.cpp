@@ -1,14 +1,14 @@
-#include "ergolift/config/references.hpp"
+#include "ergolift/scenario/references.hpp"
 
 #include <yaml-cpp/yaml.h>
 
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/input_error.hpp"
 #include "ergolift/yaml/field_reader.hpp"
 
-namespace ergolift::config {
+namespace ergolift::scenario {
 namespace {
 
-using Reader = yaml::FieldReader<codegen::InputError>;
+using Reader = yaml::FieldReader<InputError>;
 
 }  // namespace
 
@@ -43,4 +43,4 @@ std::vector<ReferencePosture> read_references(const std::string& path,
   return out;
 }
 
-}  // namespace ergolift::config
+}  // namespace ergolift::scenario

@@ -4,9 +4,9 @@
 #include <string>
 #include <string_view>
 
-namespace ergolift::platform {
+namespace ergolift {
 
 // False and a one-line error naming the file.
 bool write_file_atomically(const std::string& path, std::string_view text, std::string& error);
 
-}  // namespace ergolift::platform
+}  // namespace ergolift

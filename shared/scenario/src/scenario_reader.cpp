@@ -1,4 +1,4 @@
-#include "ergolift/codegen/scenario.hpp"
+#include "ergolift/scenario/scenario.hpp"
 
 #include "ergolift/yaml/field_reader.hpp"
 
@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-namespace ergolift::codegen {
+namespace ergolift::scenario {
 namespace {
 
 namespace fs = std::filesystem;
@@ -18,19 +18,6 @@ namespace fs = std::filesystem;
 class Reader : public yaml::FieldReader<InputError> {
  public:
   using FieldReader::FieldReader;
-
-  std::vector<double> numbers(const YAML::Node& node, const std::string& field) const {
-    std::vector<double> values;
-    if (node.IsScalar()) {
-      values.push_back(number(node, field));
-    } else if (node.IsSequence()) {
-      for (std::size_t i = 0; i < node.size(); ++i)
-        values.push_back(number(node[i], field + "[" + std::to_string(i) + "]"));
-    } else {
-      fail(node, field, "expected a number or a list of numbers");
-    }
-    return values;
-  }
 
   Eigen::Vector3d vector3(const YAML::Node& node, const std::string& field) const {
     const std::vector<double> v = numbers(node, field);
@@ -126,7 +113,7 @@ Contact read_contact(const Reader& r, const YAML::Node& node, const std::string&
     c.kind = ContactKind::foot;
   } else if (kind == "grasp") {
     c.kind = ContactKind::grasp;
-    c.min_normal_force = 20.0;  // the paper's grasp compression
+    c.min_normal_force = defaults::grasp_min_normal_force;
   } else {
     r.fail(type, field + ".type", "expected foot or grasp, got '" + kind + "'");
   }
@@ -177,40 +164,14 @@ Contact read_contact(const Reader& r, const YAML::Node& node, const std::string&
     c.sole_y = r.interval(r.required(sole, field + ".sole", "y"), field + ".sole.y");
   }
   if (node["normal"]) {
-    c.normal = r.vector3(node["normal"], field + ".normal");
-    if (c.normal.norm() < 1e-9) r.fail(node["normal"], field + ".normal", "zero vector");
-    c.normal.normalize();
+    const Eigen::Vector3d normal = r.vector3(node["normal"], field + ".normal");
+    if (normal.norm() < 1e-9) r.fail(node["normal"], field + ".normal", "zero vector");
+    Eigen::Map<Eigen::Vector3d>(c.normal.data()) = normal.normalized();
   }
   return c;
 }
 
 }  // namespace
-
-const std::map<std::string, std::vector<double>>& default_parameters() {
-  // The paper's values (Rapetti et al., ICRA 2023) and, where the paper gives none, the
-  // authors' released configuration; see models/scenarios/README.md for each one.
-  static const std::map<std::string, std::vector<double>> defaults{
-      {"control_period", {0.001}},
-      {"robot_momentum_gain", {50, 50, 100, 0.25, 0.25, 0.25}},
-      {"object_pose_kp", {50, 50, 100, 1.25, 2.5, 1.25}},
-      {"object_pose_kd", {14.142135623730951, 14.142135623730951, 20, 2.23606797749979,
-                          3.1622776601683795, 2.23606797749979}},
-      {"robot_com_gain", {12.5, 12.5, 25}},
-      {"robot_posture_momentum_gain", {0}},
-      {"robot_postural_kp", {50}},
-      {"robot_postural_kd", {14.142135623730951}},
-      {"torque_weight_robot", {1}},
-      {"torque_weight_human", {1}},
-      {"human_foot_wrench_weight", {1}},
-      {"wrench_regularization", {1e-6}},
-      {"advancement_gain", {3000}},
-      {"advancement_max_step", {0.5}},
-      {"reference_heights", {0.35, 0.75}},
-      {"planner_torque_weight_robot", {1}},
-      {"planner_torque_weight_human", {10}},
-  };
-  return defaults;
-}
 
 const AgentSpec* Scenario::find_agent(const std::string& agent_name) const {
   for (const auto& a : agents)
@@ -262,21 +223,9 @@ Scenario load_scenario(const std::string& path) {
   }
 
   s.parameters = default_parameters();
-  if (const YAML::Node params = root["parameters"]) {
-    if (!params.IsMap()) r.fail(params, "parameters", "expected a map");
-    for (const auto& kv : params) {
-      const std::string key = kv.first.as<std::string>();
-      const auto it = s.parameters.find(key);
-      if (it == s.parameters.end()) r.fail(kv.first, "parameters", "unknown key '" + key + "'");
-      std::vector<double> value = r.numbers(kv.second, "parameters." + key);
-      if (key != "reference_heights" && value.size() != it->second.size())
-        r.fail(kv.second, "parameters." + key,
-               "expected " + std::to_string(it->second.size()) + " values, got " +
-                   std::to_string(value.size()));
-      it->second = std::move(value);
-    }
-  }
+  if (const YAML::Node params = root["parameters"])
+    read_parameters(params, path, "parameters", s.parameters);
   return s;
 }
 
-}  // namespace ergolift::codegen
+}  // namespace ergolift::scenario

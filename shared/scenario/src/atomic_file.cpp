@@ -1,9 +1,9 @@
-#include "ergolift/platform/atomic_file.hpp"
+#include "ergolift/scenario/atomic_file.hpp"
 
 #include <filesystem>
 #include <fstream>
 
-namespace ergolift::platform {
+namespace ergolift {
 
 bool write_file_atomically(const std::string& path, std::string_view text, std::string& error) {
   const std::string temporary = path + ".partial";
@@ -31,4 +31,4 @@ bool write_file_atomically(const std::string& path, std::string_view text, std::
   return true;
 }
 
-}  // namespace ergolift::platform
+}  // namespace ergolift

@@ -1,0 +1,104 @@
+#pragma once
+// The one table of the scenario's defaults: every number the paper (Rapetti et al., "A
+// Control Approach for Human-Robot Ergonomic Payload Lifting", ICRA 2023) or the authors'
+// released configuration fixes, each with its source. The scenario reader fills absent keys
+// from here, the generator emits them into the scenario's headers, and the controller's and
+// the planner's parameter structs start from them. models/scenarios/README.md documents
+// each key; nothing else in the project writes these numbers.
+//
+// Header-only and constexpr, so that firmware/core may include it.
+#include <array>
+#include <string_view>
+
+namespace ergolift::scenario::defaults {
+
+// --- contacts --------------------------------------------------------------------------
+// Static friction coefficient of every contact (authors' configuration: mu = 1/3).
+inline constexpr double friction = 1.0 / 3.0;
+// Yaw torque per newton of normal force, m (authors' configuration: 1/75).
+inline constexpr double torsional_friction = 1.0 / 75.0;
+// A foot's least normal force: unilaterality with a margin, N (authors' configuration).
+inline constexpr double foot_min_normal_force = 10.0;
+// A grasp's least compression into the box, N (paper, Sec. V-C: "a fixed compression
+// wrench of 20 N, determined empirically"; the authors' code has none).
+inline constexpr double grasp_min_normal_force = 20.0;
+// The foot's centre-of-pressure rectangle in the sole frame, m (the authors' iCub sole).
+inline constexpr std::array<double, 2> sole_x{-0.07, 0.12};
+inline constexpr std::array<double, 2> sole_y{-0.045, 0.05};
+// A grasp's compression direction in the handle frame: the handle's z.
+inline constexpr std::array<double, 3> grasp_normal{0.0, 0.0, 1.0};
+
+// --- the scenario ----------------------------------------------------------------------
+inline constexpr std::array<double, 3> gravity{0.0, 0.0, -9.81};  // m/s², inertial frame
+
+// --- controller and planner parameters (the scenario's `parameters:`) --------------------
+// Controller period, s (the paper ran at 100 Hz; ergolift targets 1 kHz).
+inline constexpr std::array<double, 1> control_period{0.001};
+// K_d of the robot momentum task, linear then angular (authors' configuration).
+inline constexpr std::array<double, 6> robot_momentum_gain{50, 50, 100, 0.25, 0.25, 0.25};
+// K_p of the box pose task, position then orientation (authors' configuration).
+inline constexpr std::array<double, 6> object_pose_kp{50, 50, 100, 1.25, 2.5, 1.25};
+// K_d of the box pose task: 2 sqrt(K_p), critically damped.
+inline constexpr std::array<double, 6> object_pose_kd{
+    14.142135623730951, 14.142135623730951, 20,
+    2.23606797749979,   3.1622776601683795, 2.23606797749979};
+// CoM feedback in the linear momentum reference, 1/s: critically damped with K_d.
+inline constexpr std::array<double, 3> robot_com_gain{12.5, 12.5, 25};
+// Posture feedback in the angular momentum reference, 1/s (0: the paper's controller).
+inline constexpr std::array<double, 1> robot_posture_momentum_gain{0};
+// Robot postural task in the contacts' null space: K_p (1/s²) and K_d = 2 sqrt(K_p) (1/s).
+inline constexpr std::array<double, 1> robot_postural_kp{50};
+inline constexpr std::array<double, 1> robot_postural_kd{14.142135623730951};
+// W_tau of each agent and the weight of the shoe-wrench regularisation (paper, eq. (13)).
+inline constexpr std::array<double, 1> torque_weight_robot{1};
+inline constexpr std::array<double, 1> torque_weight_human{1};
+inline constexpr std::array<double, 1> human_foot_wrench_weight{1};
+// Weight of |f|² in the QP cost: keeps the Hessian strictly convex.
+inline constexpr std::array<double, 1> wrench_regularization{1e-6};
+// K_track of the trajectory advancement and the largest change of psi in one tick
+// (authors' configuration).
+inline constexpr std::array<double, 1> advancement_gain{3000};
+inline constexpr std::array<double, 1> advancement_max_step{0.5};
+// Box heights of the reference postures, m (the lift of the paper's experiment, Sec. V).
+inline constexpr std::array<double, 2> reference_heights{0.35, 0.75};
+// Planner: weights of each agent's static joint torques (paper, Sec. IV-A).
+inline constexpr std::array<double, 1> planner_torque_weight_robot{1};
+inline constexpr std::array<double, 1> planner_torque_weight_human{10};
+
+// The parameters as a table, in the order models/scenarios/README.md lists them. A
+// parameter with `any_size` takes a list of any length (the reference heights); every other
+// takes exactly as many values as its default.
+struct Parameter {
+  std::string_view name;
+  const double* values;
+  int size;
+  bool any_size = false;
+};
+
+template <std::size_t N>
+constexpr Parameter parameter(std::string_view name, const std::array<double, N>& values,
+                              bool any_size = false) {
+  return {name, values.data(), static_cast<int>(N), any_size};
+}
+
+inline constexpr std::array<Parameter, 17> parameters{{
+    parameter("control_period", control_period),
+    parameter("robot_momentum_gain", robot_momentum_gain),
+    parameter("object_pose_kp", object_pose_kp),
+    parameter("object_pose_kd", object_pose_kd),
+    parameter("robot_com_gain", robot_com_gain),
+    parameter("robot_posture_momentum_gain", robot_posture_momentum_gain),
+    parameter("robot_postural_kp", robot_postural_kp),
+    parameter("robot_postural_kd", robot_postural_kd),
+    parameter("torque_weight_robot", torque_weight_robot),
+    parameter("torque_weight_human", torque_weight_human),
+    parameter("human_foot_wrench_weight", human_foot_wrench_weight),
+    parameter("wrench_regularization", wrench_regularization),
+    parameter("advancement_gain", advancement_gain),
+    parameter("advancement_max_step", advancement_max_step),
+    parameter("reference_heights", reference_heights, true),
+    parameter("planner_torque_weight_robot", planner_torque_weight_robot),
+    parameter("planner_torque_weight_human", planner_torque_weight_human),
+}};
+
+}  // namespace ergolift::scenario::defaults
