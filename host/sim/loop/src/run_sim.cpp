@@ -62,6 +62,164 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   if (!platform::write_file_atomically(path.string(), text, error)) throw std::runtime_error(error);
 }
 
+// The command line, one argument at a time.
+struct Arguments {
+  int argc;
+  char** argv;
+  int i = 0;
+  std::string a;  // the argument being read
+
+  std::string value() {
+    if (i + 1 >= argc) throw codegen::InputError(a + ": missing value");
+    return argv[++i];
+  }
+  double number(const std::string& v) const {
+    std::size_t used = 0;
+    double x = 0;
+    try {
+      x = std::stod(v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != v.size() || !std::isfinite(x)) throw codegen::InputError(a + ": '" + v + "' is not a number");
+    return x;
+  }
+};
+
+// The options that place the agents and make their references; false for another argument.
+bool read_scene_option(Arguments& args, SimOptions& opt) {
+  const std::string& a = args.a;
+  if (a == "--robot-heights" || a == "--human-heights") {
+    const std::string v = args.value();
+    const auto comma = v.find(',');
+    if (comma == std::string::npos) throw codegen::InputError(a + ": expected LOW,HIGH");
+    double* h = a == "--robot-heights" ? opt.robot_heights : opt.human_heights;
+    h[0] = args.number(v.substr(0, comma));
+    h[1] = args.number(v.substr(comma + 1));
+    if (!(h[0] > 0 && h[1] > h[0])) throw codegen::InputError(a + ": expected 0 < LOW < HIGH");
+    // The person then stands at those hand heights instead of holding the handles.
+    if (a == "--human-heights") opt.human_at_handles = false;
+  } else if (a == "--robot-reach") {
+    const std::string v = args.value();
+    if (v != "whole-body" && v != "arms") throw codegen::InputError("--robot-reach: '" + v + "' is whole-body or arms");
+    opt.robot_whole_body = v == "whole-body";
+  } else if (a == "--robot-stand-height") {
+    opt.robot_stand_height = args.number(args.value());
+    if (!(opt.robot_stand_height > 0)) throw codegen::InputError("--robot-stand-height: must be positive");
+  } else if (a == "--robot-trunk-weights") {
+    const std::string v = args.value();
+    const auto comma = v.find(',');
+    if (comma == std::string::npos) throw codegen::InputError(a + ": expected SQUAT,PATH");
+    opt.robot_squat_trunk_weight = args.number(v.substr(0, comma));
+    opt.robot_path_trunk_weight = args.number(v.substr(comma + 1));
+    if (!(opt.robot_squat_trunk_weight > 0 && opt.robot_path_trunk_weight > 0))
+      throw codegen::InputError(a + ": the weights must be positive");
+  } else if (a == "--robot-elbow-margin") {
+    opt.robot_elbow_margin = args.number(args.value());
+    if (opt.robot_elbow_margin < 0) throw codegen::InputError("--robot-elbow-margin: must not be negative");
+  } else if (a == "--reference-postures") {
+    const double n = args.number(args.value());
+    if (!(n >= 2 && n <= 32 && n == std::floor(n)))
+      throw codegen::InputError("--reference-postures: must be a whole number from 2 to 32");
+    opt.reference_postures = static_cast<int>(n);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+// The options of the run itself (motion, world, drives, sensors, log); false for another
+// argument.
+bool read_run_option(Arguments& args, SimOptions& opt) {
+  const std::string& a = args.a;
+  if (a == "--scenario") {
+    opt.scenario = args.value();
+  } else if (a == "--motion") {
+    opt.motion = args.value();
+  } else if (a == "--references") {
+    opt.references_in = args.value();
+  } else if (a == "--planned-subdivisions") {
+    const double n = args.number(args.value());
+    if (!(n >= 1 && n <= 31 && n == std::floor(n)))
+      throw codegen::InputError("--planned-subdivisions: must be a whole number from 1 to 31");
+    opt.planned_subdivisions = static_cast<int>(n);
+  } else if (a == "--duration") {
+    opt.duration = args.number(args.value());
+    if (!(opt.duration > 0)) throw codegen::InputError("--duration: must be positive");
+  } else if (a == "--advancement-gain") {
+    opt.advancement_gain = args.number(args.value());
+    if (opt.advancement_gain < 0) throw codegen::InputError("--advancement-gain: must not be negative");
+  } else if (a == "--human-weld-timeconst") {
+    opt.human_weld_timeconst = args.number(args.value());
+    if (!(opt.human_weld_timeconst >= 0.002))
+      throw codegen::InputError("--human-weld-timeconst: must be at least 0.002 s (two steps)");
+  } else if (a == "--drives") {
+    opt.drives = args.value();
+    if (opt.drives != "none" && opt.drives != "memory" && opt.drives.rfind("udp:", 0) != 0)
+      throw codegen::InputError("--drives: '" + opt.drives + "' is none, memory or udp:LOCAL:PEER");
+  } else if (a == "--sensors") {
+    opt.sensors = args.value();
+  } else if (a == "--record-trace") {
+    opt.trace_dir = args.value();
+  } else if (a == "--log-every") {
+    const double n = args.number(args.value());
+    if (!(n >= 1 && n == std::floor(n))) throw codegen::InputError("--log-every: must be a whole number of ticks, at least 1");
+    opt.log_every = static_cast<int>(n);
+  } else if (a == "--rotating-grips") {
+    opt.keep_hand_orientation = false;
+  } else if (a == "--seed") {
+    opt.seed = static_cast<unsigned>(args.number(args.value()));
+  } else if (a == "--shoe-noise") {
+    const std::string v = args.value();
+    const auto comma = v.find(',');
+    if (comma == std::string::npos) throw codegen::InputError("--shoe-noise: expected N,NM");
+    opt.shoe_force_noise = args.number(v.substr(0, comma));
+    opt.shoe_moment_noise = args.number(v.substr(comma + 1));
+    if (opt.shoe_force_noise < 0 || opt.shoe_moment_noise < 0)
+      throw codegen::InputError("--shoe-noise: must not be negative");
+  } else {
+    return false;
+  }
+  return true;
+}
+
+struct CommandLine {
+  SimOptions opt;
+  std::string out_dir = "sim_out";
+  bool json = false;
+  bool plots = true;
+  bool help = false;  // --help: the rest is not read
+};
+
+// Throws codegen::InputError naming the argument on bad input.
+CommandLine read_command_line(int argc, char** argv) {
+  CommandLine cl;
+#ifdef ERGOLIFT_DEFAULT_SCENARIO
+  cl.opt.scenario = ERGOLIFT_DEFAULT_SCENARIO;
+#endif
+  Arguments args{argc, argv};
+  for (args.i = 1; args.i < argc; ++args.i) {
+    args.a = argv[args.i];
+    const std::string& a = args.a;
+    if (a == "--help" || a == "-h") {
+      cl.help = true;
+      return cl;
+    } else if (a == "--out") {
+      cl.out_dir = args.value();
+    } else if (a == "--json") {
+      cl.json = true;
+    } else if (a == "--no-plots") {
+      cl.plots = false;
+    } else if (!read_run_option(args, cl.opt) && !read_scene_option(args, cl.opt)) {
+      throw codegen::InputError("unknown argument '" + a + "' (see --help)");
+    }
+  }
+  if (cl.opt.scenario.empty()) throw codegen::InputError("--scenario: no scenario file given");
+  if (cl.opt.drives.rfind("udp:", 0) == 0 && cl.opt.sensors.empty())
+    throw codegen::InputError("--drives udp: needs --sensors udp:LOCAL:PEER");
+  return cl;
+}
+
 }  // namespace
 
 std::string report_json(const SimReport& r) {
@@ -178,127 +336,15 @@ std::string log_csv(const SimReport& r, const std::vector<SimSample>& log) {
 }
 
 int run_sim(int argc, char** argv) {
-  SimOptions opt;
-#ifdef ERGOLIFT_DEFAULT_SCENARIO
-  opt.scenario = ERGOLIFT_DEFAULT_SCENARIO;
-#endif
-  std::string out_dir = "sim_out";
-  bool json = false;
-  bool plots = true;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw codegen::InputError(a + ": missing value");
-        return argv[++i];
-      };
-      auto number = [&](const std::string& v) {
-        std::size_t used = 0;
-        double x = 0;
-        try {
-          x = std::stod(v, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != v.size() || !std::isfinite(x)) throw codegen::InputError(a + ": '" + v + "' is not a number");
-        return x;
-      };
-      if (a == "--help" || a == "-h") {
-        std::cout << kUsage;
-        return 0;
-      } else if (a == "--scenario") {
-        opt.scenario = value();
-      } else if (a == "--motion") {
-        opt.motion = value();
-      } else if (a == "--references") {
-        opt.references_in = value();
-      } else if (a == "--planned-subdivisions") {
-        const double n = number(value());
-        if (!(n >= 1 && n <= 31 && n == std::floor(n)))
-          throw codegen::InputError("--planned-subdivisions: must be a whole number from 1 to 31");
-        opt.planned_subdivisions = static_cast<int>(n);
-      } else if (a == "--out") {
-        out_dir = value();
-      } else if (a == "--json") {
-        json = true;
-      } else if (a == "--duration") {
-        opt.duration = number(value());
-        if (!(opt.duration > 0)) throw codegen::InputError("--duration: must be positive");
-      } else if (a == "--robot-heights" || a == "--human-heights") {
-        const std::string v = value();
-        const auto comma = v.find(',');
-        if (comma == std::string::npos) throw codegen::InputError(a + ": expected LOW,HIGH");
-        double* h = a == "--robot-heights" ? opt.robot_heights : opt.human_heights;
-        h[0] = number(v.substr(0, comma));
-        h[1] = number(v.substr(comma + 1));
-        if (!(h[0] > 0 && h[1] > h[0])) throw codegen::InputError(a + ": expected 0 < LOW < HIGH");
-        // The person then stands at those hand heights instead of holding the handles.
-        if (a == "--human-heights") opt.human_at_handles = false;
-      } else if (a == "--advancement-gain") {
-        opt.advancement_gain = number(value());
-        if (opt.advancement_gain < 0) throw codegen::InputError("--advancement-gain: must not be negative");
-      } else if (a == "--human-weld-timeconst") {
-        opt.human_weld_timeconst = number(value());
-        if (!(opt.human_weld_timeconst >= 0.002))
-          throw codegen::InputError("--human-weld-timeconst: must be at least 0.002 s (two steps)");
-      } else if (a == "--drives") {
-        opt.drives = value();
-        if (opt.drives != "none" && opt.drives != "memory" && opt.drives.rfind("udp:", 0) != 0)
-          throw codegen::InputError("--drives: '" + opt.drives + "' is none, memory or udp:LOCAL:PEER");
-      } else if (a == "--sensors") {
-        opt.sensors = value();
-      } else if (a == "--record-trace") {
-        opt.trace_dir = value();
-      } else if (a == "--robot-reach") {
-        const std::string v = value();
-        if (v != "whole-body" && v != "arms") throw codegen::InputError("--robot-reach: '" + v + "' is whole-body or arms");
-        opt.robot_whole_body = v == "whole-body";
-      } else if (a == "--robot-stand-height") {
-        opt.robot_stand_height = number(value());
-        if (!(opt.robot_stand_height > 0)) throw codegen::InputError("--robot-stand-height: must be positive");
-      } else if (a == "--robot-trunk-weights") {
-        const std::string v = value();
-        const auto comma = v.find(',');
-        if (comma == std::string::npos) throw codegen::InputError(a + ": expected SQUAT,PATH");
-        opt.robot_squat_trunk_weight = number(v.substr(0, comma));
-        opt.robot_path_trunk_weight = number(v.substr(comma + 1));
-        if (!(opt.robot_squat_trunk_weight > 0 && opt.robot_path_trunk_weight > 0))
-          throw codegen::InputError(a + ": the weights must be positive");
-      } else if (a == "--robot-elbow-margin") {
-        opt.robot_elbow_margin = number(value());
-        if (opt.robot_elbow_margin < 0) throw codegen::InputError("--robot-elbow-margin: must not be negative");
-      } else if (a == "--reference-postures") {
-        const double n = number(value());
-        if (!(n >= 2 && n <= 32 && n == std::floor(n)))
-          throw codegen::InputError("--reference-postures: must be a whole number from 2 to 32");
-        opt.reference_postures = static_cast<int>(n);
-      } else if (a == "--log-every") {
-        const double n = number(value());
-        if (!(n >= 1 && n == std::floor(n))) throw codegen::InputError("--log-every: must be a whole number of ticks, at least 1");
-        opt.log_every = static_cast<int>(n);
-      } else if (a == "--no-plots") {
-        plots = false;
-      } else if (a == "--rotating-grips") {
-        opt.keep_hand_orientation = false;
-      } else if (a == "--seed") {
-        opt.seed = static_cast<unsigned>(number(value()));
-      } else if (a == "--shoe-noise") {
-        const std::string v = value();
-        const auto comma = v.find(',');
-        if (comma == std::string::npos) throw codegen::InputError("--shoe-noise: expected N,NM");
-        opt.shoe_force_noise = number(v.substr(0, comma));
-        opt.shoe_moment_noise = number(v.substr(comma + 1));
-        if (opt.shoe_force_noise < 0 || opt.shoe_moment_noise < 0)
-          throw codegen::InputError("--shoe-noise: must not be negative");
-      } else {
-        throw codegen::InputError("unknown argument '" + a + "' (see --help)");
-      }
+    CommandLine cl = read_command_line(argc, argv);
+    if (cl.help) {
+      std::cout << kUsage;
+      return 0;
     }
-    if (opt.scenario.empty()) throw codegen::InputError("--scenario: no scenario file given");
-    if (opt.drives.rfind("udp:", 0) == 0 && opt.sensors.empty())
-      throw codegen::InputError("--drives udp: needs --sensors udp:LOCAL:PEER");
-    std::filesystem::create_directories(out_dir);
-    opt.references_out = (std::filesystem::path(out_dir) / "references.yaml").string();
+    SimOptions& opt = cl.opt;
+    std::filesystem::create_directories(cl.out_dir);
+    opt.references_out = (std::filesystem::path(cl.out_dir) / "references.yaml").string();
     if (opt.motion != "lift" && opt.motion != "updown" && !std::filesystem::exists(opt.motion))
       throw codegen::InputError("--motion: '" + opt.motion + "' is neither lift, updown nor a file");
     std::vector<SimSample> log;
@@ -309,13 +355,13 @@ int run_sim(int argc, char** argv) {
                    tty ? "\r" : "", t, d, s.error[0], s.error[1], s.error[2], s.psi, tty ? "" : "\n");
     });
     if (tty) std::fprintf(stderr, "\n");
-    std::filesystem::create_directories(out_dir);
-    write_file(std::filesystem::path(out_dir) / "log.csv", log_csv(r, log));
-    write_file(std::filesystem::path(out_dir) / "log.mcap", log_mcap(r, log));
+    std::filesystem::create_directories(cl.out_dir);
+    write_file(std::filesystem::path(cl.out_dir) / "log.csv", log_csv(r, log));
+    write_file(std::filesystem::path(cl.out_dir) / "log.mcap", log_mcap(r, log));
     const std::string report = report_json(r);
-    write_file(std::filesystem::path(out_dir) / "report.json", report);
-    if (plots) write_plots(out_dir, r);
-    if (json)
+    write_file(std::filesystem::path(cl.out_dir) / "report.json", report);
+    if (cl.plots) write_plots(cl.out_dir, r);
+    if (cl.json)
       std::cout << report;
     else
       std::cout << report_summary(r);
