@@ -49,36 +49,13 @@ void insert_in_body(std::string& xml, const std::string& name, const std::string
   xml.insert(end + 1, "\n" + text);
 }
 
-}  // namespace
-
-World::World(const codegen::Scenario& scenario, const std::vector<codegen::ModelIR>& irs,
-             const WorldInitialState& initial, const WorldOptions& opt) {
-  // The robot starts pressed a hair into the ground: a sole resting exactly on it can be
-  // 1e-16 m above it in floating point, and then MuJoCo finds no contact in the first step.
-  WorldInitialState init = initial;
-  init.p_robot.z() -= opt.initial_penetration;
-  const codegen::ModelIR& robot = find_ir(irs, "robot");
-  const codegen::ModelIR& object = find_ir(irs, "object");
-  if (init.s_robot.size() != robot.n_joints())
-    throw std::invalid_argument("world: initial state has " + std::to_string(init.s_robot.size()) +
-                                " robot joints, the model " + std::to_string(robot.n_joints()));
-  MjcfOptions mo;
-  mo.model_name = "ergolift_sim_" + scenario.name;
-  mo.timestep = opt.timestep;
-  Eigen::Isometry3d X_robot = Eigen::Isometry3d::Identity(), X_object = Eigen::Isometry3d::Identity();
-  X_robot.linear() = init.R_robot;
-  X_robot.translation() = init.p_robot;
-  X_object.linear() = init.R_object;
-  X_object.translation() = init.p_object;
-  mo.base_poses = {X_robot, X_object};
-  mo.joint_ranges = false;
-
+// The ground and the mocap bodies of the person's grips, at the initial hand poses.
+std::string ground_and_grips(const codegen::Scenario& scenario, const WorldInitialState& init) {
   // Ground plane: its friction is below every foot's, so the foot's (MuJoCo takes the
   // larger of the two geoms') is the one used.
   std::ostringstream ground;
   ground << "<geom name=\"ground\" type=\"plane\" size=\"0 0 1\" contype=\"0\" conaffinity=\"1\""
          << " friction=\"1e-3 1e-5 1e-5\" condim=\"4\"/>\n";
-  // Mocap bodies for the person's hands.
   std::vector<int> human_grasps;
   for (int i = 0; i < static_cast<int>(scenario.contacts.size()); ++i) {
     const auto& c = scenario.contacts[i];
@@ -92,14 +69,13 @@ World::World(const codegen::Scenario& scenario, const std::vector<codegen::Model
   for (std::size_t k = 0; k < human_grasps.size(); ++k)
     ground << "<body name=\"mocap/" << scenario.contacts[human_grasps[k]].name << "\" mocap=\"true\" "
            << pose_attributes(init.X_I_human_hand[k]) << "/>\n";
-  mo.worldbody_extra = ground.str();
+  return ground.str();
+}
 
-  MjcfDocument doc = build_mjcf({&robot, &object}, mo);
-  const MjcfAgentLayout& lr = doc.agents[0];
-  const MjcfAgentLayout& lo = doc.agents[1];
-
-  // Foot geoms on the robot's foot bodies.
-  std::string xml = doc.xml;
+// Foot geoms on the robot's foot bodies.
+void add_robot_feet(const codegen::Scenario& scenario, const codegen::ModelIR& robot, const MjcfAgentLayout& lr,
+                    const WorldOptions& opt, std::string& xml, std::vector<FootContact>& feet,
+                    std::vector<std::array<double, 4>>& soles) {
   for (int i = 0; i < static_cast<int>(scenario.contacts.size()); ++i) {
     const auto& c = scenario.contacts[i];
     if (c.kind != codegen::ContactKind::foot) continue;
@@ -126,96 +102,134 @@ World::World(const codegen::Scenario& scenario, const std::vector<codegen::Model
     FootContact fc;
     fc.contact = c.name;
     fc.contact_index = i;
-    feet_.push_back(fc);
-    sole_.push_back({hx, hy, hz, 0.0});
+    feet.push_back(fc);
+    soles.push_back({hx, hy, hz, 0.0});
   }
-  if (feet_.empty()) throw std::invalid_argument("world: the scenario gives the robot no foot contact");
+  if (feet.empty()) throw std::invalid_argument("world: the scenario gives the robot no foot contact");
+}
 
-  // Motors on every robot joint.
+// Motors on every robot joint.
+std::string robot_motors(const codegen::ModelIR& robot, const MjcfAgentLayout& lr, Eigen::VectorXd& effort) {
   std::ostringstream act;
   act << "<actuator>\n";
-  effort_.resize(robot.n_joints());
+  effort.resize(robot.n_joints());
   for (int j = 0; j < robot.n_joints(); ++j) {
     const double e = robot.bodies[j + 1].limits.effort;
-    effort_(j) = e > 0.0 && std::isfinite(e) ? e : std::numeric_limits<double>::infinity();
+    effort(j) = e > 0.0 && std::isfinite(e) ? e : std::numeric_limits<double>::infinity();
     act << "  <motor name=\"motor/" << robot.bodies[j + 1].joint_name << "\" joint=\""
         << lr.mj_joint[j + 1] << "\" gear=\"1\"";
-    if (std::isfinite(effort_(j))) act << " ctrllimited=\"true\" ctrlrange=\"" << numbers({-e, e}) << "\"";
+    if (std::isfinite(effort(j))) act << " ctrllimited=\"true\" ctrlrange=\"" << numbers({-e, e}) << "\"";
     act << "/>\n";
   }
   act << "</actuator>\n";
+  return act.str();
+}
 
-  // Relative poses of the welds at the initial state: compile once without them.
+// The grasps' welds, holding the relative poses of the initial state: the document `xml`
+// with its `motors` is compiled once without them to find those poses.
+std::string grasp_welds(const codegen::Scenario& scenario, const codegen::ModelIR& robot,
+                        const codegen::ModelIR& object, const MjcfAgentLayout& lr, const MjcfAgentLayout& lo,
+                        const WorldInitialState& init, const WorldOptions& opt, const std::string& xml,
+                        const std::string& motors, std::vector<GraspWeld>& grasps) {
   const std::string box_body = lo.mj_body[0];
-  {
-    const std::string xml0 = [&] {
-      std::string x = xml;
-      const auto end = x.rfind("</mujoco>");
-      x.insert(end, act.str());
-      return x;
-    }();
-    const MjModelPtr m0 = load_mjcf(xml0);
-    const MjDataPtr d0(mj_makeData(m0.get()));
-    const MujocoAgentIndex ar = index_agent(m0.get(), lr), ao = index_agent(m0.get(), lo);
-    write_qpos(ar, init.p_robot, init.R_robot, init.s_robot, d0->qpos);
-    write_qpos(ao, init.p_object, init.R_object, Eigen::VectorXd(0), d0->qpos);
-    mj_kinematics(m0.get(), d0.get());
-    const Eigen::Isometry3d X_IO = body_world_pose(d0.get(), ao.root_body);
-    std::ostringstream eq;
-    eq << "<equality>\n";
-    int human_k = 0;
-    for (int i = 0; i < static_cast<int>(scenario.contacts.size()); ++i) {
-      const auto& c = scenario.contacts[i];
-      if (c.kind != codegen::ContactKind::grasp) continue;
-      const int fo = object.find_frame(c.other_frame);
-      if (fo < 0)
-        throw std::invalid_argument("world: contacts." + c.name + ": no object frame " + c.other_frame);
-      const Eigen::Isometry3d X_OH = object.frames[fo].X_BF;  // handle in the box body
-      std::string body1;
-      Eigen::Isometry3d X_I1;
-      Eigen::Vector3d p_I_hand = Eigen::Vector3d::Zero();  // the hand frame's origin
-      GraspWeld gw;
-      gw.contact = c.name;
-      gw.contact_index = i;
-      gw.robot = c.agent == "robot";
-      gw.normal_O = Eigen::Vector3d(c.normal[0], c.normal[1], c.normal[2]).normalized();
-      if (gw.robot) {
-        const int f = robot.find_frame(c.frame);
-        if (f < 0) throw std::invalid_argument("world: contacts." + c.name + ": no robot frame " + c.frame);
-        const int b = robot.frames[f].body;
-        body1 = lr.mj_body[b];
-        X_I1 = body_world_pose(d0.get(), ar.body[b]);
-        p_I_hand = X_I1 * (lr.X_BT[b].inverse() * robot.frames[f].X_BF).translation();
-      } else if (c.agent == "human") {
-        body1 = "mocap/" + c.name;
-        X_I1 = init.X_I_human_hand[human_k++];
-      } else {
-        throw std::invalid_argument("world: contacts." + c.name + ": grasp by agent " + c.agent);
-      }
-      const Eigen::Isometry3d X_1O = X_I1.inverse() * X_IO;
-      const Eigen::Quaterniond q(X_1O.rotation());
-      // MuJoCo 2.2.2's weld: body2's anchor point (body2 frame) is held at relpose's position
-      // in body1's frame, and body2's orientation at relpose's quaternion in body1's frame.
-      // A point hold pivots about the hand frame's origin, the point whose acceleration the
-      // controller constrains (the scene may leave it a little off the handle).
-      const Eigen::Vector3d a = c.point_hold && gw.robot ? Eigen::Vector3d(X_IO.inverse() * p_I_hand)
-                                                         : Eigen::Vector3d(X_OH.translation());
-      const Eigen::Vector3d p = X_1O * a;
-      eq << "  <weld name=\"grasp/" << c.name << "\" body1=\"" << body1 << "\" body2=\"" << box_body
-         << "\" anchor=\"" << numbers({a.x(), a.y(), a.z()}) << "\" relpose=\""
-         << numbers({p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) << "\" solref=\""
-         << (gw.robot ? numbers({opt.weld_solref[0], opt.weld_solref[1]})
-                      : numbers({opt.human_weld_solref[0], opt.human_weld_solref[1]}))
-         << "\" solimp=\""
-         << numbers({opt.weld_solimp[0], opt.weld_solimp[1], opt.weld_solimp[2],
-                     opt.weld_solimp[3], opt.weld_solimp[4]})
-         << "\"" << (c.point_hold ? " torquescale=\"" + numbers({opt.point_hold_torquescale}) + "\"" : std::string()) << "/>\n";
-      grasps_.push_back(gw);
+  std::string xml0 = xml;
+  xml0.insert(xml0.rfind("</mujoco>"), motors);
+  const MjModelPtr m0 = load_mjcf(xml0);
+  const MjDataPtr d0(mj_makeData(m0.get()));
+  const MujocoAgentIndex ar = index_agent(m0.get(), lr), ao = index_agent(m0.get(), lo);
+  write_qpos(ar, init.p_robot, init.R_robot, init.s_robot, d0->qpos);
+  write_qpos(ao, init.p_object, init.R_object, Eigen::VectorXd(0), d0->qpos);
+  mj_kinematics(m0.get(), d0.get());
+  const Eigen::Isometry3d X_IO = body_world_pose(d0.get(), ao.root_body);
+  std::ostringstream eq;
+  eq << "<equality>\n";
+  int human_k = 0;
+  for (int i = 0; i < static_cast<int>(scenario.contacts.size()); ++i) {
+    const auto& c = scenario.contacts[i];
+    if (c.kind != codegen::ContactKind::grasp) continue;
+    const int fo = object.find_frame(c.other_frame);
+    if (fo < 0)
+      throw std::invalid_argument("world: contacts." + c.name + ": no object frame " + c.other_frame);
+    const Eigen::Isometry3d X_OH = object.frames[fo].X_BF;  // handle in the box body
+    std::string body1;
+    Eigen::Isometry3d X_I1;
+    Eigen::Vector3d p_I_hand = Eigen::Vector3d::Zero();  // the hand frame's origin
+    GraspWeld gw;
+    gw.contact = c.name;
+    gw.contact_index = i;
+    gw.robot = c.agent == "robot";
+    gw.normal_O = Eigen::Vector3d(c.normal[0], c.normal[1], c.normal[2]).normalized();
+    if (gw.robot) {
+      const int f = robot.find_frame(c.frame);
+      if (f < 0) throw std::invalid_argument("world: contacts." + c.name + ": no robot frame " + c.frame);
+      const int b = robot.frames[f].body;
+      body1 = lr.mj_body[b];
+      X_I1 = body_world_pose(d0.get(), ar.body[b]);
+      p_I_hand = X_I1 * (lr.X_BT[b].inverse() * robot.frames[f].X_BF).translation();
+    } else if (c.agent == "human") {
+      body1 = "mocap/" + c.name;
+      X_I1 = init.X_I_human_hand[human_k++];
+    } else {
+      throw std::invalid_argument("world: contacts." + c.name + ": grasp by agent " + c.agent);
     }
-    eq << "</equality>\n";
-    const auto end = xml.rfind("</mujoco>");
-    xml.insert(end, act.str() + eq.str());
+    const Eigen::Isometry3d X_1O = X_I1.inverse() * X_IO;
+    const Eigen::Quaterniond q(X_1O.rotation());
+    // MuJoCo 2.2.2's weld: body2's anchor point (body2 frame) is held at relpose's position
+    // in body1's frame, and body2's orientation at relpose's quaternion in body1's frame.
+    // A point hold pivots about the hand frame's origin, the point whose acceleration the
+    // controller constrains (the scene may leave it a little off the handle).
+    const Eigen::Vector3d a = c.point_hold && gw.robot ? Eigen::Vector3d(X_IO.inverse() * p_I_hand)
+                                                       : Eigen::Vector3d(X_OH.translation());
+    const Eigen::Vector3d p = X_1O * a;
+    eq << "  <weld name=\"grasp/" << c.name << "\" body1=\"" << body1 << "\" body2=\"" << box_body
+       << "\" anchor=\"" << numbers({a.x(), a.y(), a.z()}) << "\" relpose=\""
+       << numbers({p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) << "\" solref=\""
+       << (gw.robot ? numbers({opt.weld_solref[0], opt.weld_solref[1]})
+                    : numbers({opt.human_weld_solref[0], opt.human_weld_solref[1]}))
+       << "\" solimp=\""
+       << numbers({opt.weld_solimp[0], opt.weld_solimp[1], opt.weld_solimp[2],
+                   opt.weld_solimp[3], opt.weld_solimp[4]})
+       << "\"" << (c.point_hold ? " torquescale=\"" + numbers({opt.point_hold_torquescale}) + "\"" : std::string()) << "/>\n";
+    grasps.push_back(gw);
   }
+  eq << "</equality>\n";
+  return eq.str();
+}
+
+}  // namespace
+
+World::World(const codegen::Scenario& scenario, const std::vector<codegen::ModelIR>& irs,
+             const WorldInitialState& initial, const WorldOptions& opt) {
+  // The robot starts pressed a hair into the ground: a sole resting exactly on it can be
+  // 1e-16 m above it in floating point, and then MuJoCo finds no contact in the first step.
+  WorldInitialState init = initial;
+  init.p_robot.z() -= opt.initial_penetration;
+  const codegen::ModelIR& robot = find_ir(irs, "robot");
+  const codegen::ModelIR& object = find_ir(irs, "object");
+  if (init.s_robot.size() != robot.n_joints())
+    throw std::invalid_argument("world: initial state has " + std::to_string(init.s_robot.size()) +
+                                " robot joints, the model " + std::to_string(robot.n_joints()));
+  MjcfOptions mo;
+  mo.model_name = "ergolift_sim_" + scenario.name;
+  mo.timestep = opt.timestep;
+  Eigen::Isometry3d X_robot = Eigen::Isometry3d::Identity(), X_object = Eigen::Isometry3d::Identity();
+  X_robot.linear() = init.R_robot;
+  X_robot.translation() = init.p_robot;
+  X_object.linear() = init.R_object;
+  X_object.translation() = init.p_object;
+  mo.base_poses = {X_robot, X_object};
+  mo.joint_ranges = false;
+  mo.worldbody_extra = ground_and_grips(scenario, init);
+
+  MjcfDocument doc = build_mjcf({&robot, &object}, mo);
+  const MjcfAgentLayout& lr = doc.agents[0];
+  const MjcfAgentLayout& lo = doc.agents[1];
+  std::string xml = doc.xml;
+  add_robot_feet(scenario, robot, lr, opt, xml, feet_, sole_);
+  const std::string motors = robot_motors(robot, lr, effort_);
+  const std::string welds = grasp_welds(scenario, robot, object, lr, lo, init, opt, xml, motors, grasps_);
+  const auto end = xml.rfind("</mujoco>");
+  xml.insert(end, motors + welds);
   xml_ = xml;
   m_ = load_mjcf(xml_);
   d_.reset(mj_makeData(m_.get()));
