@@ -44,7 +44,7 @@ std::string error_of(const std::string& text) {
   const fs::path p = write(text);
   try {
     (void)read_planned_postures(p.string(), kRobot, kHuman);
-  } catch (const ergolift::ergolift::InputError& e) {
+  } catch (const ergolift::InputError& e) {
     fs::remove(p);
     return e.what();
   }

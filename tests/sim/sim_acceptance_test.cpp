@@ -232,7 +232,7 @@ TEST(HumanMotion, RecordedFileIsInterpolatedAndCheckedByLine) {
   try {
     ergolift::sim::RecordedMotion(bad, {"a", "b"}, rest);
     FAIL() << "no error for a bad number";
-  } catch (const ergolift::ergolift::InputError& e) {
+  } catch (const ergolift::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.csv:3"), std::string::npos) << e.what();
   }
   std::filesystem::remove_all(dir);

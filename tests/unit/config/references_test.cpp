@@ -69,7 +69,7 @@ TEST(References, EveryBadFileIsOneLineNamingTheFileTheFieldAndTheValue) {
     try {
       (void)read_references(p.string(), kJoints);
       ADD_FAILURE() << "accepted: " << c.text;
-    } catch (const ergolift::ergolift::InputError& e) {
+    } catch (const ergolift::InputError& e) {
       const std::string what = e.what();
       EXPECT_EQ(what.rfind(p.string() + c.message, 0), 0u) << what;
       EXPECT_EQ(what.find('\n'), std::string::npos) << what;
@@ -78,7 +78,7 @@ TEST(References, EveryBadFileIsOneLineNamingTheFileTheFieldAndTheValue) {
   try {
     (void)read_references("/nonexistent/references.yaml", kJoints);
     ADD_FAILURE() << "accepted a missing file";
-  } catch (const ergolift::ergolift::InputError& e) {
+  } catch (const ergolift::InputError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/references.yaml: cannot open the references file");
   }
   fs::remove_all(fs::temp_directory_path() / ("ergolift_refs_" + std::to_string(::getpid())));
