@@ -13,6 +13,7 @@
 namespace {
 
 using namespace ergolift::perception;
+using ergolift::InputError;
 namespace fs = std::filesystem;
 
 fs::path temp_file(const std::string& name) {

@@ -19,6 +19,7 @@
 namespace {
 
 using namespace ergolift::perception;
+using ergolift::InputError;
 using Human = ergolift::gen::paper::human::Model;
 namespace fs = std::filesystem;
 

@@ -88,16 +88,12 @@ double independent_residual(PosturePlanner<S>& planner, const scenario::Scenario
       } else {
         const Eigen::Isometry3d H = rbd::frame_pose<typename S::Object>(wso, t.object_frame);
         consider((X.translation() - H.translation()).cwiseAbs().maxCoeff(), "hand at the handle");
-        R_IC = H.linear() *
-               Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), -sc.contacts[i].normal)
-                   .toRotationMatrix();
+        R_IC = H.linear() * control::R_handle_cone(sc.contacts[i]);
       }
       const auto& c = sc.contacts[i];
       control::ConeMatrix C;
       control::ConeVector d;
-      control::contact_cone({c.friction, c.torsional_friction, c.min_normal_force, c.sole_x[0],
-                             c.sole_x[1], c.sole_y[0], c.sole_y[1]},
-                            C, d);
+      control::contact_cone(control::cone_parameters(c), C, d);
       Eigen::Matrix<double, 6, 1> w_C;
       w_C << R_IC.transpose() * w.head<3>(), R_IC.transpose() * w.tail<3>();
       consider((C * w_C - d).maxCoeff(), "contact wrench cone");
