@@ -182,7 +182,7 @@ TEST(Emitter, DeterministicAndExact) {
   const GeneratedFiles a = emit_scenario(s, irs, "paper");
   const GeneratedFiles b = emit_scenario(s, build_scenario_ir(load_scenario(s.path)), "paper");
   EXPECT_EQ(a, b);
-  EXPECT_EQ(a.size(), 3u * 9u + 1u);
+  EXPECT_EQ(a.size(), 3u + 2u);  // a model per agent, scenario.hpp, parameters.hpp
 }
 
 TEST(Emitter, BinaryOutputIsByteIdenticalAcrossRuns) {
@@ -200,7 +200,7 @@ TEST(Emitter, BinaryOutputIsByteIdenticalAcrossRuns) {
     EXPECT_EQ(read(e.path()), read(other)) << e.path();
     ++files;
   }
-  EXPECT_EQ(files, 28);
+  EXPECT_EQ(files, 5);  // a model per agent, scenario.hpp, parameters.hpp
   fs::remove_all(dir);
 }
 
