@@ -32,7 +32,7 @@ struct SimOptions {
   // through its postures (the person's path, the robot's references, the start); empty: the
   // postures at the handles below.
   std::string references_in;
-  int planned_subdivisions = 3;     // nodes per interval between planned postures (closed_loop.hpp)
+  int planned_subdivisions = 3;     // nodes per interval between planned postures (refined_plan.hpp)
   double duration = -1.0;           // s; < 0: the motion's duration
   double shoe_force_noise = 0.0;    // N, standard deviation per force component
   double shoe_moment_noise = 0.0;   // N m, per moment component
