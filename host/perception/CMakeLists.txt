@@ -9,4 +9,4 @@ add_library(ergolift_perception STATIC
   src/mvnx.cpp)
 target_include_directories(ergolift_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ergolift_perception PUBLIC ergolift_core ergolift_shared Eigen3::Eigen
-  PRIVATE tinyxml2::tinyxml2)
+  PRIVATE ergolift_scenario tinyxml2::tinyxml2)

@@ -59,7 +59,7 @@ double expect_robot_posture_at_handles(const scenario::Scenario& scenario, const
     body.upper.push_back(Robot::joint_limits[j].upper);
   }
   for (const auto& name : robot_arms.elbow) {
-    const int j = config::joint_index<Robot>(name);
+    const int j = rbd::joint_index<Robot>(name);
     body.lower[j] += elbow_margin;
     body.upper[j] -= elbow_margin;
   }

@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "ergolift/anthropometry/human_model.hpp"
+#include "ergolift/scenario/atomic_file.hpp"
 
 namespace {
 
@@ -58,37 +59,8 @@ double parse_number(const std::string& option, const std::string& text, double l
 }
 
 void write_atomically(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.filename().empty()) fail(exit_usage, "-o: '" + path + "' is not a file name");
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string temporary_name = ".";
-  temporary_name += target.filename().string();
-  temporary_name += ".tmp.XXXXXX";
-  std::string pattern = (folder / temporary_name).string();
-  const int fd = ::mkstemp(pattern.data());
-  if (fd < 0) {
-    fail(exit_io, "-o: cannot write '" + path + "': " + std::strerror(errno));
-  }
-  bool ok = true;
-  size_t done = 0;
-  while (ok && done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ok = false;
-    } else {
-      done += static_cast<size_t>(n);
-    }
-  }
-  int saved = errno;
-  if (ok && ::fchmod(fd, 0644) != 0) { ok = false; saved = errno; }
-  if (::close(fd) != 0 && ok) { ok = false; saved = errno; }
-  if (ok && std::rename(pattern.c_str(), path.c_str()) != 0) { ok = false; saved = errno; }
-  if (!ok) {
-    std::remove(pattern.c_str());
-    fail(exit_io, "-o: cannot write '" + path + "': " + std::strerror(saved));
-  }
+  std::string error;
+  if (!ergolift::write_file_atomically(path, text, error)) fail(exit_io, "-o: " + error);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <tinyxml2.h>
 
 #include "ergolift/input_error.hpp"
+#include "ergolift/scenario/atomic_file.hpp"
 
 namespace ergolift::perception {
 namespace {
@@ -134,10 +135,8 @@ Mvnx read_mvnx(const std::string& path) {
 }
 
 void write_mvnx(const std::string& path, const Mvnx& m) {
-  const std::string tmp = path + ".tmp";
   {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(path + ": cannot write the MVNX file");
+    std::ostringstream out;
     char buf[64];
     auto list = [&](const char* tag, auto const& items, auto&& put) {
       if (items.empty()) return;
@@ -181,14 +180,9 @@ void write_mvnx(const std::string& path, const Mvnx& m) {
       out << "    </frame>\n";
     }
     out << "    </frames>\n  </subject>\n</mvnx>\n";
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(tmp);
-      throw InputError(path + ": write failed");
-    }
+    std::string error;
+    if (!write_file_atomically(path, out.str(), error)) throw InputError(error);
   }
-  std::filesystem::rename(tmp, path);
 }
 
 Recording to_recording(const Mvnx& m, const std::vector<std::pair<std::string, std::string>>& mapping,

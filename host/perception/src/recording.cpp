@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "ergolift/input_error.hpp"
+#include "ergolift/scenario/atomic_file.hpp"
 
 namespace ergolift::perception {
 namespace {
@@ -149,10 +150,8 @@ Recording read_recording(const std::string& path) {
 }
 
 void write_recording(const std::string& path, const Recording& rec) {
-  const std::string tmp = path + ".tmp";
   {
-    std::ofstream out(tmp);
-    if (!out) throw InputError(path + ": cannot write the recording");
+    std::ostringstream out;
     out << kMagic << " " << kVersion << "\n"
         << "# t, then per sensor: valid qw qx qy qz wx wy wz ax ay az px py pz"
            " (valid: 0 missing, 1 orientation and rates, 2 also position),\n"
@@ -167,8 +166,6 @@ void write_recording(const std::string& path, const Recording& rec) {
     };
     for (const auto& f : rec.frames) {
       if (f.imus.size() != rec.sensor_frames.size() || f.shoes.size() != rec.shoes.size()) {
-        out.close();
-        std::filesystem::remove(tmp);
         throw InputError(path + ": frame at t = " + std::to_string(f.t) +
                          " does not match the sensor and shoe lists");
       }
@@ -189,14 +186,9 @@ void write_recording(const std::string& path, const Recording& rec) {
       out << "\n";
     }
     out << "end\n";
-    out.flush();
-    if (!out) {
-      out.close();
-      std::filesystem::remove(tmp);
-      throw InputError(path + ": write failed");
-    }
+    std::string error;
+    if (!write_file_atomically(path, out.str(), error)) throw InputError(error);
   }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace ergolift::perception

@@ -1,5 +1,7 @@
 #include "ergolift/qp_file/problem_file.hpp"
 
+#include "ergolift/scenario/atomic_file.hpp"
+
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -222,27 +224,7 @@ std::string format_problem(const DynamicProblem& p) {
 }
 
 bool write_problem(const std::string& path, const DynamicProblem& problem, std::string& error) {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = temporary + ": cannot create the file";
-      return false;
-    }
-    out << format_problem(problem);
-    out.flush();
-    if (!out) {
-      error = temporary + ": write failed";
-      std::remove(temporary.c_str());
-      return false;
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    error = path + ": cannot rename " + temporary + " to it";
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
+  return write_file_atomically(path, format_problem(problem), error);
 }
 
 }  // namespace ergolift::qp_file

@@ -101,7 +101,7 @@ perception::Recording load(const Arguments& a) {
     rbd::Configuration<Human> q0;
     q0.p_IB = {0.0, 0.0, 1.0};
     perception::SyntheticHuman<Human> human(perception::SyntheticHuman<Human>::default_motion(1), q0,
-                                            perception::frame_index<Human>("l_sole"));
+                                            rbd::frame_index<Human>("l_sole"));
     perception::SyntheticSettings s;
     s.rate = a.rate > 0.0 ? a.rate : 100.0;
     s.duration = a.count > 0 ? a.count / s.rate : a.duration;

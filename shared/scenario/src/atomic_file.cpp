@@ -1,34 +1,48 @@
 #include "ergolift/scenario/atomic_file.hpp"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace ergolift {
 
 bool write_file_atomically(const std::string& path, std::string_view text, std::string& error) {
-  const std::string temporary = path + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = temporary + ": cannot open for writing";
-      return false;
-    }
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out) {
-      error = temporary + ": write failed";
-      std::filesystem::remove(temporary);
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    error = path + ": cannot rename the temporary file into place: " + ec.message();
-    std::filesystem::remove(temporary);
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (target.filename().empty()) {
+    error = path + ": not a file name";
     return false;
   }
-  return true;
+  // A unique temporary beside the target, so that two writers never share one and the
+  // rename stays within one file system.
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string temporary = (folder / ("." + target.filename().string() + ".partial.XXXXXX")).string();
+  const int fd = ::mkstemp(temporary.data());
+  if (fd < 0) {
+    error = path + ": cannot write: " + std::strerror(errno);
+    return false;
+  }
+  bool ok = true;
+  std::size_t done = 0;
+  while (ok && done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) ok = false;
+    else done += static_cast<std::size_t>(n);
+  }
+  int saved = errno;
+  if (ok && ::fchmod(fd, 0644) != 0) { ok = false; saved = errno; }
+  if (::close(fd) != 0 && ok) { ok = false; saved = errno; }
+  if (ok && std::rename(temporary.c_str(), path.c_str()) != 0) { ok = false; saved = errno; }
+  if (!ok) {
+    std::remove(temporary.c_str());
+    error = path + ": cannot write: " + std::strerror(saved);
+  }
+  return ok;
 }
 
 }  // namespace ergolift

@@ -25,13 +25,13 @@ void BM_IkUpdate(benchmark::State& state) {
     if (name.size() > 4 && name.substr(name.size() - 4) == "_imu") sensors.emplace_back(name);
   ergolift::rbd::Configuration<Model> q0;
   q0.p_IB = {0.0, 0.0, 1.0};
-  SyntheticHuman<Model> human(SyntheticHuman<Model>::default_motion(1), q0, frame_index<Model>("l_sole"));
+  SyntheticHuman<Model> human(SyntheticHuman<Model>::default_motion(1), q0, ergolift::rbd::frame_index<Model>("l_sole"));
   SyntheticSettings s;
   s.duration = 2.0;
   const Recording rec = human.record(sensors, {}, s);
   auto ik = std::make_unique<DynamicalIk<Model>>();
-  for (const auto& name : sensors) ik->add_sensor(frame_index<Model>(name));
-  ik->add_contact(frame_index<Model>("l_sole"));
+  for (const auto& name : sensors) ik->add_sensor(ergolift::rbd::frame_index<Model>(name));
+  ik->add_contact(ergolift::rbd::frame_index<Model>("l_sole"));
   ik->reset(human.configuration(0.0));
   std::size_t i = 0;
   double residual = 0.0;

@@ -41,7 +41,7 @@ RunErrors run_synthetic(const std::vector<JointSinusoid>& motion, const Syntheti
   using Configuration = rbd::Configuration<Model>;
   Configuration q0;
   q0.p_IB = {0.0, 0.0, 1.0};
-  SyntheticHuman<Model> human(motion, q0, frame_index<Model>("l_sole"));
+  SyntheticHuman<Model> human(motion, q0, ergolift::rbd::frame_index<Model>("l_sole"));
   SyntheticSettings s = settings;
   if (s.shoe_loaded.empty()) s.shoe_loaded = {true, false};
   std::vector<Configuration> truth;

@@ -98,12 +98,12 @@ TYPED_TEST(IkTest, UpdateDoesNotAllocate) {
   SyntheticSettings s;
   s.duration = 0.5;
   ergolift::rbd::Configuration<Model> q0;
-  SyntheticHuman<Model> human(SyntheticHuman<Model>::default_motion(1), q0, frame_index<Model>("l_sole"));
+  SyntheticHuman<Model> human(SyntheticHuman<Model>::default_motion(1), q0, ergolift::rbd::frame_index<Model>("l_sole"));
   const auto sensors = ergolift::perception::test::imu_frames<Model>();
   Recording rec = human.record(sensors, {}, s);
   auto ik = std::make_unique<DynamicalIk<Model>>();
-  for (const auto& name : sensors) ASSERT_TRUE(ik->add_sensor(frame_index<Model>(name)));
-  ASSERT_TRUE(ik->add_contact(frame_index<Model>("l_sole")));
+  for (const auto& name : sensors) ASSERT_TRUE(ik->add_sensor(ergolift::rbd::frame_index<Model>(name)));
+  ASSERT_TRUE(ik->add_contact(ergolift::rbd::frame_index<Model>("l_sole")));
   ik->reset(human.configuration(0.0));
   ergolift::test::HeapCounter counter;
   for (const auto& f : rec.frames) {
@@ -116,7 +116,7 @@ TYPED_TEST(IkTest, UpdateDoesNotAllocate) {
 TYPED_TEST(IkTest, KeepsTheStateWithoutValidSensorsAndRejectsBadTimeSteps) {
   using Model = TypeParam;
   auto ik = std::make_unique<DynamicalIk<Model>>();
-  ASSERT_TRUE(ik->add_sensor(frame_index<Model>(ergolift::perception::test::imu_frames<Model>()[0])));
+  ASSERT_TRUE(ik->add_sensor(ergolift::rbd::frame_index<Model>(ergolift::perception::test::imu_frames<Model>()[0])));
   std::vector<ImuSample> none(1);
   EXPECT_EQ(ik->update(0.01, none, 0u).status, IkStatus::no_valid_sensor);
   none[0].valid = true;
@@ -138,7 +138,7 @@ TEST(IkFromMvnx, ReferenceHumanTracksWithinOneDegree) {
   }
   ergolift::rbd::Configuration<Model> q0;
   q0.p_IB = {0.0, 0.0, 1.0};
-  SyntheticHuman<Model> human(motion, q0, frame_index<Model>("l_sole"));
+  SyntheticHuman<Model> human(motion, q0, ergolift::rbd::frame_index<Model>("l_sole"));
   SyntheticSettings s;
   s.rate = 60.0;
   s.duration = 4.0;
@@ -162,7 +162,7 @@ TEST(IkFromMvnx, ReferenceHumanTracksWithinOneDegree) {
       const ImuSample& x = synthetic.frames[i].imus[k];
       const Eigen::Matrix3d R = x.q_IS.toRotationMatrix();
       f.segment_orientation.push_back(x.q_IS);
-      f.segment_position.push_back(human.frame_pose(f.t, frame_index<Model>(sensors[k])).translation());
+      f.segment_position.push_back(human.frame_pose(f.t, ergolift::rbd::frame_index<Model>(sensors[k])).translation());
       f.segment_angular_velocity.push_back(R * x.omega_S);
       f.sensor_free_acceleration.push_back(R * x.acc_S - Eigen::Vector3d(0, 0, 9.81));
     }
@@ -198,8 +198,8 @@ TEST(IkFromMvnx, ReferenceHumanTracksWithinOneDegree) {
 TYPED_TEST(IkTest, DampingKeepsARedundantChainBounded) {
   using Model = TypeParam;
   const bool project = Model::n_joints == 29;
-  const int pelvis = frame_index<Model>(project ? "pelvis_imu" : "Pelvis_imu");
-  const int hand = frame_index<Model>(project ? "l_hand_imu" : "LeftHand_imu");
+  const int pelvis = ergolift::rbd::frame_index<Model>(project ? "pelvis_imu" : "Pelvis_imu");
+  const int hand = ergolift::rbd::frame_index<Model>(project ? "l_hand_imu" : "LeftHand_imu");
   ASSERT_GE(pelvis, 0);
   ASSERT_GE(hand, 0);
   ergolift::rbd::Configuration<Model> q0, target;

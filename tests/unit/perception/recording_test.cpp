@@ -34,7 +34,7 @@ Recording small_recording(double duration = 0.2) {
   s.duration = duration;
   ergolift::rbd::Configuration<Human> q0;
   q0.p_IB = {0, 0, 1};
-  SyntheticHuman<Human> human(SyntheticHuman<Human>::default_motion(2), q0, frame_index<Human>("l_sole"));
+  SyntheticHuman<Human> human(SyntheticHuman<Human>::default_motion(2), q0, ergolift::rbd::frame_index<Human>("l_sole"));
   s.shoe_loaded = {true, false};
   return human.record(test::imu_frames<Human>(), test::shoe_channels(), s);
 }

@@ -264,7 +264,7 @@ TEST(StreamCommandLine, PublishesRecordingsAndMvnxFiles) {
   for (const auto& name : Human::frame_names)
     if (name.size() > 4 && name.substr(name.size() - 4) == "_imu") sensors.emplace_back(name);
   rbd::Configuration<Human> q0;
-  SyntheticHuman<Human> human(SyntheticHuman<Human>::default_motion(4), q0, frame_index<Human>("l_sole"));
+  SyntheticHuman<Human> human(SyntheticHuman<Human>::default_motion(4), q0, ergolift::rbd::frame_index<Human>("l_sole"));
   SyntheticSettings s;
   s.duration = 0.5;
   s.rate = 100.0;
@@ -300,7 +300,7 @@ TEST(StreamCommandLine, PublishesRecordingsAndMvnxFiles) {
     f.t = rec.frames[i].t;
     f.index = static_cast<int>(i);
     for (const auto& [label, frame] : segments) {
-      const Eigen::Isometry3d X = human.frame_pose(f.t, frame_index<Human>(frame));
+      const Eigen::Isometry3d X = human.frame_pose(f.t, ergolift::rbd::frame_index<Human>(frame));
       f.segment_orientation.emplace_back(X.linear());
       f.segment_position.push_back(X.translation());
     }

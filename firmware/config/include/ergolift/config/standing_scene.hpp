@@ -15,23 +15,10 @@
 
 #include "ergolift/scenario/scenario.hpp"
 #include "ergolift/config/controller_config.hpp"
+#include "ergolift/contract/model_lookup.hpp"
 #include "ergolift/control/controller.hpp"
 
 namespace ergolift::config {
-
-template <class Model>
-int joint_index(std::string_view name) {
-  for (int j = 0; j < Model::n_joints; ++j)
-    if (Model::joint_names[j] == name) return j;
-  return -1;
-}
-
-template <class Model>
-int frame_index(std::string_view name) {
-  for (int f = 0; f < Model::n_frames; ++f)
-    if (Model::frame_names[f] == name) return f;
-  return -1;
-}
 
 // The arm joints the search moves: shoulder flexion and elbow flexion, per side.
 struct ArmJoints {
@@ -114,20 +101,20 @@ struct StandingScene {
     for (int j = 0; j < Model::n_joints; ++j)
       q0.s(j) = std::clamp(0.0, Model::joint_limits[j].lower, Model::joint_limits[j].upper);
     for (int side = 0; side < 2; ++side)
-      if (!arms.forward[side].empty()) q0.s(joint_index<Model>(arms.forward[side])) = arms.forward_angle[side];
+      if (!arms.forward[side].empty()) q0.s(rbd::joint_index<Model>(arms.forward[side])) = arms.forward_angle[side];
     auto posture = [&](double a, double e) {
       rbd::Configuration<Model> q = q0;
       for (int side = 0; side < 2; ++side) {
-        q.s(joint_index<Model>(arms.shoulder[side])) = a;
-        q.s(joint_index<Model>(arms.elbow[side])) = e;
+        q.s(rbd::joint_index<Model>(arms.shoulder[side])) = a;
+        q.s(rbd::joint_index<Model>(arms.elbow[side])) = e;
       }
       return q;
     };
     auto admissible = [&](const rbd::Configuration<Model>& q) {
       bool within = true;
       for (int side = 0; side < 2; ++side) {
-        const auto& lim = Model::joint_limits[joint_index<Model>(arms.elbow[side])];
-        const double e = q.s(joint_index<Model>(arms.elbow[side]));
+        const auto& lim = Model::joint_limits[rbd::joint_index<Model>(arms.elbow[side])];
+        const double e = q.s(rbd::joint_index<Model>(arms.elbow[side]));
         within = within && e >= lim.lower + elbow_margin && e <= lim.upper - elbow_margin;
       }
       for (int j = 0; j < Model::n_joints; ++j)

@@ -36,6 +36,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "ergolift/contract/model_lookup.hpp"
 #include "ergolift/perception/recording.hpp"
 #include "ergolift/rbd/forward_kinematics.hpp"
 #include "ergolift/rbd/jacobian.hpp"
@@ -70,14 +71,6 @@ struct IkResult {
   int active_bounds = 0;        // joints whose velocity bound is active
   int iterations = 0;           // active-set iterations (Cholesky factorisations)
 };
-
-// Index of a model frame by name, or -1.
-template <class Model>
-constexpr int frame_index(std::string_view name) noexcept {
-  for (int f = 0; f < Model::n_frames; ++f)
-    if (Model::frame_names[f] == name) return f;
-  return -1;
-}
 
 template <class Model, int MaxSensors = 32, int MaxContacts = 4>
 class DynamicalIk {

@@ -93,7 +93,7 @@ class HumanEstimator {
   }
 
   int frame(const std::string& name, const char* what) const {
-    const int f = frame_index<Model>(name);
+    const int f = rbd::frame_index<Model>(name);
     if (f < 0)
       throw InputError(source_ + ": " + what + " frame '" + name + "' is not a frame of the model '" +
                        std::string(Model::name) + "'");

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ergolift/planner/posture_planner.hpp"
+#include "ergolift/scenario/atomic_file.hpp"
 
 namespace ergolift::planner {
 
@@ -208,26 +209,9 @@ void write_references(const std::string& path, const std::string& scenario_path,
         << "}\n";
     }
   }
-  const std::filesystem::path target(path);
-  std::filesystem::path tmp = target;
-  tmp += ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw ergolift::InputError(path + ": cannot write the references file");
-    f << o.str();
-    f.close();
-    if (!f) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw ergolift::InputError(path + ": cannot write the references file");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw ergolift::InputError(path + ": cannot write the references file (" + ec.message() + ")");
-  }
+  std::string error;
+  if (!write_file_atomically(path, o.str(), error))
+    throw ergolift::InputError(error + " (the references file)");
 }
 
 }  // namespace ergolift::planner

@@ -128,7 +128,7 @@ struct ClosedLoopSetup {
       robot_body.upper.push_back(Robot::joint_limits[j].upper);
     }
     for (const auto& name : robot_arms.elbow) {
-      const int j = config::joint_index<Robot>(name);
+      const int j = rbd::joint_index<Robot>(name);
       if (j < 0) continue;
       robot_body.lower[j] += opt.robot_elbow_margin;
       robot_body.upper[j] -= opt.robot_elbow_margin;
