@@ -1,6 +1,8 @@
-// Solve time of the dense QP solver at the paper's size (48 variables, 32 equalities,
-// 150 inequality rows), over random sequences that change H, A, A_eq, g and the bounds by
-// about 1 % per tick, as the controller's QP does.
+// Solve time of the dense QP solver at the size of the controller's QP on the paper scenario
+// (CoupledSizes<gen::paper::Scenario>, the sizes of CollaborativeController<S>::Solver; the
+// benchmark's name carries them: qp_<variables>x<equalities>x<inequalities>_...), over
+// random sequences that change H, A, A_eq, g and the bounds by about 1 % per tick, as the
+// controller's QP does.
 //
 //   bench_qp [--ticks N] [--repeats R] [--json] [benchmark options]
 //
@@ -27,14 +29,17 @@
 #include <string>
 #include <vector>
 
+#include "ergolift/control/coupled_sizes.hpp"
+#include "ergolift/gen/paper/scenario.hpp"
 #include "ergolift/qp/dense_qp_solver.hpp"
 #include "ergolift/test/random_qp.hpp"
 
 namespace {
 
-constexpr int kN = 48;
-constexpr int kNEq = 32;
-constexpr int kNIneq = 150;
+using PaperSizes = ergolift::control::CoupledSizes<ergolift::gen::paper::Scenario>;
+constexpr int kN = PaperSizes::n_wrench;
+constexpr int kNEq = PaperSizes::n_equalities;
+constexpr int kNIneq = PaperSizes::n_inequalities;
 constexpr int kTicksPerSequence = 500;
 constexpr double kChangePerTick = 0.01;
 
@@ -170,7 +175,8 @@ int main(int argc, char** argv) {
     }
   }
   int count = static_cast<int>(args.size());
-  const std::string name = "qp_48x32x150_matrices_change_1pct";
+  const std::string name = "qp_" + std::to_string(kN) + "x" + std::to_string(kNEq) + "x" +
+                           std::to_string(kNIneq) + "_matrices_change_1pct";
   benchmark::RegisterBenchmark((name + "/cold").c_str(),
                                [](benchmark::State& s) { solve_sequences(s, false); })
       ->UseManualTime()

@@ -1,13 +1,15 @@
-# Solver tests: one executable, several translation units (they build in parallel).
+# Solver tests: one executable, several translation units (they build in parallel). The
+# "paper size" tests take the size of the controller's QP from the generated paper scenario
+# (paper_qp_sizes.hpp), hence ergolift_gen_paper.
 add_executable(test_qp_solver test_qp_random.cpp test_qp_cases.cpp test_qp_warm_start.cpp)
-target_link_libraries(test_qp_solver PRIVATE ergolift_core ergolift_test_random_qp
-                      ergolift_test_heap_counter GTest::gtest_main)
+target_link_libraries(test_qp_solver PRIVATE ergolift_core ergolift_gen_paper
+                      ergolift_test_random_qp ergolift_test_heap_counter GTest::gtest_main)
 target_compile_definitions(test_qp_solver PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
 gtest_discover_tests(test_qp_solver DISCOVERY_TIMEOUT 60)
 
 add_executable(test_qp_file test_qp_file.cpp)
-target_link_libraries(test_qp_file PRIVATE ergolift_qp_file ergolift_test_random_qp
-                      GTest::gtest_main)
+target_link_libraries(test_qp_file PRIVATE ergolift_qp_file ergolift_gen_paper
+                      ergolift_test_random_qp GTest::gtest_main)
 gtest_discover_tests(test_qp_file DISCOVERY_TIMEOUT 60)
 
 # The ergolift-qp program on a dumped file: exit 0 (optimal) and the expected solution.

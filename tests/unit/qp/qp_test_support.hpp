@@ -12,6 +12,7 @@
 
 #include "ergolift/qp/dense_qp_solver.hpp"
 #include "ergolift/test/random_qp.hpp"
+#include "paper_qp_sizes.hpp"
 
 namespace ergolift::qp::test_support {
 
@@ -20,11 +21,6 @@ using ergolift::test::RandomQpSequence;
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 inline constexpr double kCertified = 1e-8;
-
-// The paper's scenario: 48 wrench variables, 32 equalities, 150 inequalities.
-inline constexpr int kN = 48;
-inline constexpr int kNEq = 32;
-inline constexpr int kNIneq = 150;
 
 template <int N, int NEq, int NIneq>
 struct Fixture {

@@ -163,7 +163,7 @@ TEST(QpDegenerate, RankDeficientActiveSetsAndWeaklyActiveConstraints) {
   Fixture<kN, kNEq, kNIneq> f;
   Eigen::Matrix<double, kN, 1> x_star;
   for (unsigned seed = 0; seed < 300; ++seed) {
-    const int tight = 20 + static_cast<int>(seed % 60);  // more than the 16 free dimensions
+    const int tight = kNFree + 4 + static_cast<int>(seed % 60);  // more than the free dimensions
     const int strong = static_cast<int>(seed % 12);
     make_degenerate_vertex(seed, tight, strong, *f.problem, x_star);
     ASSERT_EQ(f.solver->solve(*f.problem, *f.result), QpStatus::optimal) << "seed " << seed;
@@ -343,7 +343,7 @@ TEST(QpSolver, ActiveSetAndMultipliersAreConsistent) {
           EXPECT_EQ(r.y(i), 0.0);
       }
     }
-    EXPECT_LE(r.active_set.size(), kN - kNEq);  // at most 16 independent sides
+    EXPECT_LE(r.active_set.size(), kNFree);  // at most kNFree independent sides
   }
 }
 

@@ -9,10 +9,14 @@
 #include "ergolift/qp/dense_qp_solver.hpp"
 #include "ergolift/qp_file/problem_file.hpp"
 #include "ergolift/test/random_qp.hpp"
+#include "paper_qp_sizes.hpp"
 
 namespace {
 
 using ergolift::qp_file::DynamicProblem;
+using ergolift::qp::test_support::kN;
+using ergolift::qp::test_support::kNEq;
+using ergolift::qp::test_support::kNIneq;
 
 bool same(const DynamicProblem& a, const DynamicProblem& b) {
   const auto eq = [](const auto& x, const auto& y) {
@@ -29,8 +33,8 @@ bool same(const DynamicProblem& a, const DynamicProblem& b) {
 }
 
 TEST(QpFile, RoundTripIsExact) {
-  auto problem = std::make_unique<ergolift::qp::Problem<48, 32, 150>>();
-  ergolift::test::RandomQpSequence<48, 32, 150> sequence(1);
+  auto problem = std::make_unique<ergolift::qp::Problem<kN, kNEq, kNIneq>>();
+  ergolift::test::RandomQpSequence<kN, kNEq, kNIneq> sequence(1);
   sequence.get(*problem);
   const DynamicProblem original = ergolift::qp_file::to_dynamic(*problem);
   const std::string path = ::testing::TempDir() + "qp_round_trip.qp";
@@ -40,10 +44,10 @@ TEST(QpFile, RoundTripIsExact) {
   ASSERT_TRUE(ergolift::qp_file::read_problem(path, loaded, error)) << error;
   EXPECT_TRUE(same(original, loaded));
   // And it solves to the same answer as the fixed-size instance.
-  auto fixed = std::make_unique<ergolift::qp::Problem<48, 32, 150>>();
+  auto fixed = std::make_unique<ergolift::qp::Problem<kN, kNEq, kNIneq>>();
   ASSERT_TRUE(ergolift::qp_file::to_fixed(loaded, *fixed));
-  auto solver = std::make_unique<ergolift::qp::DenseQpSolver<48, 32, 150>>();
-  auto result = std::make_unique<ergolift::qp::Result<48, 32, 150>>();
+  auto solver = std::make_unique<ergolift::qp::DenseQpSolver<kN, kNEq, kNIneq>>();
+  auto result = std::make_unique<ergolift::qp::Result<kN, kNEq, kNIneq>>();
   EXPECT_EQ(solver->solve(*fixed, *result), ergolift::qp::QpStatus::optimal);
   std::remove(path.c_str());
 }
