@@ -22,10 +22,12 @@
 #include "ergolift/control/inverse_dynamics.hpp"
 #include "ergolift/control/io.hpp"
 #include "ergolift/control/parameters.hpp"
+#include "ergolift/control/tasks/human_momentum_task.hpp"
+#include "ergolift/control/tasks/object_pose_task.hpp"
+#include "ergolift/control/tasks/robot_momentum_task.hpp"
 #include "ergolift/control/trajectory_advancement.hpp"
 #include "ergolift/qp/dense_qp_solver.hpp"
 #include "ergolift/rbd/algorithms.hpp"
-#include "ergolift/spatial/skew.hpp"
 
 namespace ergolift::control {
 
@@ -166,20 +168,16 @@ class CollaborativeController {
   // Cost: Σ_a w_a ‖T_a f + t_a‖² + w_f ‖f_feet,H − f̂‖² + ε ‖f‖².
   void assemble_cost(const Inputs& in) noexcept;
 
-  // Force tasks A f = b*: rows 0-5 the robot's momentum, 6-11 the person's, 12-17 the object.
+  // Force tasks A f = b* (control/tasks/): the first rows of each task's six.
+  static constexpr int kRobotMomentumRow = 0;
+  static constexpr int kHumanMomentumRow = 6;
+  static constexpr int kObjectPoseRow = 12;
+  static_assert(kObjectPoseRow + 6 == Sizes::n_equalities, "three tasks of six rows");
   void assemble_tasks(const Inputs& in, Outputs& out) noexcept;
 
   // One cone per contact, rotated into the inertial frame: for a foot the sole frame; for
   // a grasp the handle frame turned so that z points out of the object into the hand.
   void assemble_cones() noexcept;
-
-  // cX^p = [I 0; S(p − c) I]: a wrench at p seen at c.
-  static Eigen::Matrix<double, 6, 6> transport(const Eigen::Vector3d& p,
-                                               const Eigen::Vector3d& c) noexcept {
-    Eigen::Matrix<double, 6, 6> X = Eigen::Matrix<double, 6, 6>::Identity();
-    X.template bottomLeftCorner<3, 3>() = spatial::skew(p - c);
-    return X;
-  }
 
   static constexpr int first_robot_foot() noexcept {
     for (int k = 0; k < ncR; ++k)
@@ -457,81 +455,41 @@ void CollaborativeController<S>::assemble_cost(const Inputs& in) noexcept {
 
 template <class S>
 void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) noexcept {
-  auto& A = problem_.A_eq;  // the blocks below are the only non-zeros (set in configure())
+  auto& A = problem_.A_eq;  // the blocks the tasks write are the only non-zeros (configure())
   auto& b = problem_.b_eq;
-  const Eigen::Vector3d g = Eigen::Map<const Eigen::Vector3d>(Robot::gravity.data());
+  const Eigen::Vector3d g_I = Eigen::Map<const Eigen::Vector3d>(Robot::gravity.data());
 
-  // Robot: L̇* = L̇_des − K_d (L − L_des), L_des from the posture reference (its CoM, and
-  // with robot_posture_momentum_gain its whole posture through the angular momentum).
-  const Eigen::Vector3d p_G = rbd::center_of_mass<Robot>(robot_.ws);
-  const Vector6d L = rbd::centroidal_momentum<Robot>(robot_.ws, nu_robot_);
-  const Eigen::Isometry3d X_IB_ref = place_reference(advancement_.psi());
-  const Eigen::Vector3d p_G_des = reference_com(X_IB_ref);
-  p_hands_ref_ = reference_hands(X_IB_ref);  // the next tick's p(psi)
-  const Eigen::Vector3d v_G_des = (p_G_des - p_com_des_prev_) / p_.period;
-  p_com_des_prev_ = p_G_des;
-  Vector6d L_des = Vector6d::Zero();
-  L_des.template head<3>() =
-      Robot::total_mass * (v_G_des + p_.robot_com_gain.cwiseProduct(p_G_des - p_G));
-  if (p_.robot_posture_momentum_gain > 0.0) {
-    rbd::Velocity<Robot> dq;  // q − q_ref in the mixed velocity's coordinates
-    dq.template head<3>() = in.q_robot.p_IB - X_IB_ref.translation();
-    dq.template segment<3>(3) = spatial::vee(in.q_robot.R_IB * X_IB_ref.linear().transpose());
-    dq.template tail<njR>() = s_robot_ - s_des_;
-    L_des.template tail<3>() = -p_.robot_posture_momentum_gain *
-                               rbd::centroidal_momentum<Robot>(robot_.ws, dq).template tail<3>();
-  }
-  const Vector6d Ldot_star = -p_.robot_momentum_gain.cwiseProduct(L - L_des);
-  for (int k = 0; k < ncR; ++k) {
-    const int i = Sizes::robot_contacts[k];
-    A.template block<6, 6>(0, 6 * i) = transport(robot_.X_IC[k].translation(), p_G);
-  }
-  b.template segment<6>(0) = Ldot_star;
-  b.template segment<3>(0) -= Robot::total_mass * g;
-  out.p_com_des = p_G_des;
-  out.robot_momentum_error = L - L_des;
+  // Robot: the momentum reference follows the posture reference at psi, placed on the
+  // anchor foot; its CoM rate is the difference from the last tick's.
+  tasks::RobotMomentumReference<Robot> reference;
+  reference.X_IB = place_reference(advancement_.psi());
+  reference.s = s_des_;
+  reference.p_IG = reference_com(reference.X_IB);
+  p_hands_ref_ = reference_hands(reference.X_IB);  // the next tick's p(psi)
+  reference.v_IG = (reference.p_IG - p_com_des_prev_) / p_.period;
+  p_com_des_prev_ = reference.p_IG;
+  const tasks::RobotMomentumGains robot_gains{p_.robot_momentum_gain, p_.robot_com_gain,
+                                              p_.robot_posture_momentum_gain};
+  out.robot_momentum_error = tasks::robot_momentum(
+      robot_, in.q_robot, nu_robot_, reference, robot_gains, Sizes::robot_contacts, g_I,
+      A.template middleRows<6>(kRobotMomentumRow), b.template segment<6>(kRobotMomentumRow));
+  out.p_com_des = reference.p_IG;
 
-  // Person: the measured momentum rate replaces the desired one, no feedback.
-  const Eigen::Vector3d p_GH = rbd::center_of_mass<Human>(human_.ws);
-  for (int k = 0; k < ncH; ++k) {
-    const int i = Sizes::human_contacts[k];
-    A.template block<6, 6>(6, 6 * i) = transport(human_.X_IC[k].translation(), p_GH);
-  }
-  b.template segment<6>(6) = in.human_momentum_rate;
-  b.template segment<3>(6) -= Human::total_mass * g;
+  // Person: the measured momentum rate, no feedback.
+  tasks::human_momentum(human_, in.human_momentum_rate, Sizes::human_contacts, g_I,
+                        A.template middleRows<6>(kHumanMomentumRow),
+                        b.template segment<6>(kHumanMomentumRow));
 
-  // Object: PD toward the pose the person's hands carry it to, orientation held.
-  const Eigen::Vector3d p_o = obj_.ws.p_IB[0];
-  const Eigen::Matrix3d& R_o = in.q_object.R_IB;
-  const Eigen::Vector3d v_o = in.nu_object.template head<3>();
-  const Eigen::Vector3d w_o = in.nu_object.template tail<3>();
-  const Eigen::Vector3d p_des = human_hands_midpoint() + p_object_offset_;
-  const Eigen::Vector3d v_des = human_hands_velocity();
-  const Eigen::Vector3d e_p = p_o - p_des;
-  const Eigen::Vector3d e_R = spatial::vee(R_o * R_object_des_.transpose());
-  Vector6d a_star;
-  a_star.template head<3>() = -p_.object_kd.template head<3>().cwiseProduct(v_o - v_des) -
-                              p_.object_kp.template head<3>().cwiseProduct(e_p);
-  a_star.template tail<3>() = -p_.object_kd.template tail<3>().cwiseProduct(w_o) -
-                              p_.object_kp.template tail<3>().cwiseProduct(e_R);
-  out.p_object_des = p_des;
-  out.object_position_error = e_p;
-  out.object_orientation_error = e_R;
-  // Newton–Euler about the object's CoM: the hands apply −f_i at the handles.
-  const Eigen::Vector3d& p_Go = obj_.p_IG;
-  const Eigen::Matrix3d R_IB = obj_.ws.R_IB[0];
-  const Eigen::Map<const Eigen::Matrix<double, 6, 1>> I6(Object::I_C[0].data());
-  Eigen::Matrix3d I_C;
-  I_C << I6(0), I6(3), I6(4), I6(3), I6(1), I6(5), I6(4), I6(5), I6(2);
-  const Eigen::Matrix3d I_world = R_IB * I_C * R_IB.transpose();
-  // Classical acceleration of the CoM from the origin's desired acceleration.
-  const Eigen::Vector3d r = p_Go - p_o;
-  const Eigen::Vector3d a_G = a_star.template head<3>() +
-                              a_star.template tail<3>().cross(r) + w_o.cross(w_o.cross(r));
-  for (int i = 0; i < nc; ++i)
-    if (is_grasp_[i]) A.template block<6, 6>(12, 6 * i) = -transport(obj_.X_IH[i].translation(), p_Go);
-  b.template segment<3>(12) = Object::total_mass * (a_G - g);
-  b.template segment<3>(15) = I_world * a_star.template tail<3>() + w_o.cross(I_world * w_o);
+  // Object: toward the pose the person's hands carry it to, orientation held.
+  const Eigen::Vector3d p_IO_des = human_hands_midpoint() + p_object_offset_;
+  const tasks::ObjectPoseGains object_gains{p_.object_kp, p_.object_kd};
+  const tasks::ObjectPoseErrors e = tasks::object_pose(
+      obj_, in.q_object.R_IB, in.nu_object, p_IO_des, human_hands_velocity(), R_object_des_,
+      object_gains, is_grasp_, g_I, A.template middleRows<6>(kObjectPoseRow),
+      b.template segment<6>(kObjectPoseRow));
+  out.p_object_des = p_IO_des;
+  out.object_position_error = e.e_p;
+  out.object_orientation_error = e.e_R;
 }
 
 template <class S>
