@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ergolift/contract/model.hpp"
+#include "ergolift/scenario/defaults.hpp"
 
 namespace ergolift::codegen {
 
@@ -48,7 +49,8 @@ struct ModelIR {
   std::string urdf_path;
   std::string base_link;
   bool floating_base = true;
-  Eigen::Vector3d gravity{0.0, 0.0, -9.81};
+  Eigen::Vector3d gravity{scenario::defaults::gravity[0], scenario::defaults::gravity[1],
+                          scenario::defaults::gravity[2]};
   std::vector<Body> bodies;           // topological order, bodies[0] is the base
   std::vector<Frame> frames;          // every URDF link, plus scenario-defined frames
   std::vector<HeldJoint> held_joints;

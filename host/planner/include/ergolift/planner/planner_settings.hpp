@@ -3,12 +3,13 @@
 // agents around the box, and the tolerances and budgets of the solver stages
 // (posture_planner.hpp). The scenario's planner_torque_weight_* parameters override the
 // weights (static_problem.hpp).
+#include "ergolift/scenario/defaults.hpp"
 
 namespace ergolift::planner {
 
 struct PlannerSettings {
-  double torque_weight_robot = 1.0;   // planner_torque_weight_robot
-  double torque_weight_human = 10.0;  // planner_torque_weight_human
+  double torque_weight_robot = scenario::defaults::planner_torque_weight_robot[0];
+  double torque_weight_human = scenario::defaults::planner_torque_weight_human[0];
   // Layout (the scenario has no placement): the box at x = y = 0 with the box frame's axes;
   // each agent's feet centred this far behind the midpoint of its handles, facing them.
   double robot_standoff = 0.30;  // m
