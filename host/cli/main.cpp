@@ -20,9 +20,13 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || std::strcmp(argv[1], "-h") == 0 || std::strcmp(argv[1], "--help") == 0) {
+  if (argc < 2) {
     std::cerr << kUsage;
-    return argc < 2 ? 2 : 0;
+    return 2;
+  }
+  if (std::strcmp(argv[1], "-h") == 0 || std::strcmp(argv[1], "--help") == 0) {
+    std::cout << kUsage;
+    return 0;
   }
   const char* sub = argv[1];
   if (std::strcmp(sub, "sim") == 0) return ergolift::sim::run_sim(argc - 1, argv + 1);

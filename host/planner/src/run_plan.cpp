@@ -54,6 +54,10 @@ std::vector<double> parse_heights(const std::string& text) {
   return h;
 }
 
+constexpr const char* kUsage =
+    "usage: plan [--scenario FILE] [--heights FROM:TO:N] [--continuation | --cold-restarts] --out FILE "
+    "[--json]";
+
 Options parse(int argc, char** argv) {
   Options o;
   for (int i = 1; i < argc; ++i) {
@@ -70,9 +74,7 @@ Options parse(int argc, char** argv) {
     else if (arg == "--cold-restarts") o.start = SweepStart::warm_and_cold;
     else if (arg == "--robot-standoff") o.robot_standoff = parse_number(arg, value());
     else if (arg == "--human-standoff") o.human_standoff = parse_number(arg, value());
-    else throw ergolift::InputError(arg + ": unknown option (usage: plan [--scenario FILE] "
-                                   "[--heights FROM:TO:N] [--continuation | --cold-restarts] --out FILE "
-                                   "[--json])");
+    else throw ergolift::InputError(arg + ": unknown option (" + std::string(kUsage) + ")");
   }
   if (o.out.empty()) throw ergolift::InputError("--out: missing (the references file to write)");
   return o;
@@ -90,6 +92,11 @@ std::string json_string(const std::string& s) {
 }  // namespace
 
 int run_plan(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::cout << kUsage << "\n";
+      return 0;
+    }
   Options o;
   std::vector<double> heights;
   scenario::Scenario scenario;

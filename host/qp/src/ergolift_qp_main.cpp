@@ -15,8 +15,8 @@ namespace {
 
 constexpr int D = Eigen::Dynamic;
 
-void usage() {
-  std::fprintf(stderr,
+void usage(std::FILE* out = stderr) {
+  std::fprintf(out,
                "usage: ergolift-qp FILE [--max-iterations K]\n"
                "Solves the QP instance in FILE (format: host/qp/README.md) and prints the result.\n");
 }
@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--help" || arg == "-h") {
-      usage();
+      usage(stdout);
       return 0;
     }
     if (arg == "--max-iterations") {

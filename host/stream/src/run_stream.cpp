@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <memory>
 #include <stdexcept>
@@ -74,10 +75,6 @@ Arguments parse(int argc, char** argv) {
       a.dropouts.push_back({positive(o + " start", v.substr(0, comma)), positive(o + " duration", v.substr(comma + 1)), -1});
     }
     else if (o == "--write-recording") a.write_recording = value();
-    else if (o == "-h" || o == "--help") throw InputError(
-        "usage: ergolift stream --input FILE|mvnx:FILE|synthetic [--rate HZ] [--count N] "
-        "[--duration S] [--noise] [--seed N] [--dropout START,DURATION] [--write-recording FILE] "
-        "[--wait-readers N] [--wait-timeout S] [--loop-only] [--quiet]");
     else throw InputError("ergolift stream: unknown option '" + o + "'");
   }
   if (a.input.empty()) throw InputError("ergolift stream: --input FILE|mvnx:FILE|synthetic is required");
@@ -188,6 +185,14 @@ int run(const Arguments& a) {
 }  // namespace
 
 int run_stream(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--help") == 0) {
+      std::printf(
+          "usage: ergolift stream --input FILE|mvnx:FILE|synthetic [--rate HZ] [--count N] "
+          "[--duration S] [--noise] [--seed N] [--dropout START,DURATION] [--write-recording FILE] "
+          "[--wait-readers N] [--wait-timeout S] [--loop-only] [--quiet]\n");
+      return 0;
+    }
   try {
     return run(parse(argc, argv));
   } catch (const ergolift::InputError& e) {
