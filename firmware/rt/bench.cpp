@@ -108,9 +108,7 @@ int run_bench(int argc, char** argv) {
         parameters, config::find_arm_joints<typename S::Robot>(), config::find_arm_joints<typename S::Human>(), 0.55));
     if (!o.references.empty()) {
       std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
-      std::vector<Eigen::VectorXd> postures;
-      for (const auto& p : scenario::read_references(o.references, names)) postures.push_back(p.robot_joints);
-      config::set_postures(scene->parameters, postures, o.references);
+      config::set_postures(scene->parameters, scenario::read_robot_postures(o.references, names), o.references);
     }
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

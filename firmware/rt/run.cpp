@@ -108,9 +108,7 @@ bool configure(const Options& o, const std::string& references, Computer& comput
     const std::string source = o.parameters.empty() ? "(compiled-in parameters)" : o.parameters;
     auto parameters = config::controller_parameters<S>(set, source, source + ": ");
     std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
-    std::vector<Eigen::VectorXd> postures;
-    for (const auto& p : scenario::read_references(references, names)) postures.push_back(p.robot_joints);
-    config::set_postures(parameters, postures, references);
+    config::set_postures(parameters, scenario::read_robot_postures(references, names), references);
     drives = platform::drives_config(ERGOLIFT_RT_DRIVES_TYPE::table);
     std::string error;
     if (!computer.configure(drives, parameters, error)) {

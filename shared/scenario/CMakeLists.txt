@@ -4,5 +4,6 @@ add_library(ergolift_scenario STATIC
   src/scenario_reader.cpp
   src/parameters.cpp
   src/references.cpp
+  src/references_writer.cpp
   src/atomic_file.cpp)
 target_link_libraries(ergolift_scenario PUBLIC ergolift_shared PRIVATE yaml-cpp)

@@ -35,8 +35,7 @@ TEST(RobotComputer, ReplaysTheLiftStartWithoutAllocatingInAnyCycle) {
 
   const scenario::Scenario scenario = scenario::load_scenario(scenario_path);
   std::vector<std::string_view> joints(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
-  std::vector<Eigen::VectorXd> postures;
-  for (const auto& p : scenario::read_references(dir + "/references.yaml", joints)) postures.push_back(p.robot_joints);
+  const std::vector<Eigen::VectorXd> postures = scenario::read_robot_postures(dir + "/references.yaml", joints);
   const platform::DrivesConfigResult drives = platform::load_drives_config(scenario_path);
   ASSERT_TRUE(drives.ok) << drives.error;
   auto computer = std::make_unique<rt::RobotComputer<S>>();

@@ -1,4 +1,4 @@
-// The sim's reader of `ergolift plan` references files (planned_postures.hpp), and a hold at
+// What a lift through the planner's postures reads of a references file (planned_postures.hpp), and a hold at
 // the planner's first posture in closed loop: the planned posture is what the paper plans
 // for, a lower joint-torque load on the person than the built-in squat.
 #include "ergolift/gen/paper/controller.hpp"  // first: compiled once, in its library
@@ -59,15 +59,15 @@ TEST(PlannedPostures, ReadsBothAgentsAndTheBox) {
   ASSERT_EQ(postures.size(), 3u);
   EXPECT_DOUBLE_EQ(postures[1].height, 0.45);
   EXPECT_DOUBLE_EQ(postures[1].p_box.z(), 0.45);
-  EXPECT_DOUBLE_EQ(postures[2].robot.s(1), 0.2);
-  EXPECT_DOUBLE_EQ(postures[0].human.s(0), 0.3);
+  EXPECT_DOUBLE_EQ(postures[2].robot.joints(1), 0.2);
+  EXPECT_DOUBLE_EQ(postures[0].human.joints(0), 0.3);
   EXPECT_DOUBLE_EQ(postures[0].robot.p_IB.z(), 0.6);
   // [0, 0, 0, 1]: half a turn about z.
   EXPECT_NEAR(postures[0].human.R_IB(0, 0), -1.0, 1e-15);
 }
 
 TEST(PlannedPostures, BadInputIsOneLineNamingTheField) {
-  EXPECT_NE(error_of("postures:\n" + posture(0.35)).find("postures: a lift needs a list of at least two"),
+  EXPECT_NE(error_of("postures:\n" + posture(0.35)).find("postures: a list of at least 2 postures needed"),
             std::string::npos);
   EXPECT_NE(error_of("postures:\n" + posture(0.35) + posture(0.3)).find("postures[1].height: the heights must rise"),
             std::string::npos);

@@ -114,17 +114,6 @@ std::string format_cycles(const std::vector<std::string>& names, const std::vect
   return out;
 }
 
-std::string format_robot_references(const std::vector<std::string>& joints,
-                                    const std::vector<Eigen::VectorXd>& postures) {
-  std::string out = "# The robot's reference postures (robot joints only), in radians.\npostures:\n";
-  for (const auto& p : postures) {
-    out += "  - robot:\n      joints:\n";
-    for (std::size_t j = 0; j < joints.size(); ++j)
-      out += "        " + joints[j] + ": " + number(p(static_cast<Eigen::Index>(j))) + "\n";
-  }
-  return out;
-}
-
 bool is_command_frame(const can::Frame& f) noexcept {
   if (f.is_extended() || f.is_error()) return false;
   if (f.id == can::canopen::kNmtCobId || f.id == can::canopen::kSyncCobId) return true;

@@ -1,5 +1,5 @@
 # `ergolift sim`: the paper scenario's controller in closed loop with the simulated world.
-add_library(ergolift_sim_loop STATIC src/human_motion.cpp src/mcap_log.cpp src/measures.cpp src/paper_simulation.cpp src/planned_postures.cpp src/plots.cpp
+add_library(ergolift_sim_loop STATIC src/human_motion.cpp src/mcap_log.cpp src/measures.cpp src/paper_simulation.cpp src/plots.cpp
             src/run_sim.cpp)
 target_include_directories(ergolift_sim_loop PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ergolift_sim_loop PUBLIC ergolift_sim_world ergolift_controller_paper

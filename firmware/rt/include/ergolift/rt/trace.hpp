@@ -36,11 +36,6 @@ bool read_cycles(const std::string& path, const std::vector<std::string>& names,
                  std::vector<CycleRow>& rows, std::string& error);
 std::string format_cycles(const std::vector<std::string>& names, const std::vector<CycleRow>& rows);
 
-// The robot's reference postures as a references file (only the robot's joints: the format
-// of models/scenarios/README.md that scenario::read_references reads).
-std::string format_robot_references(const std::vector<std::string>& joints,
-                                    const std::vector<Eigen::VectorXd>& postures);
-
 // True for the frames a CANopen master sends (NMT, SYNC, receive PDOs, SDO requests).
 bool is_command_frame(const can::Frame& f) noexcept;
 // The frames of `bus` the master sent (`commands`) and the others (`feedback`).

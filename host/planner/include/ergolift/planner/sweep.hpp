@@ -4,16 +4,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <iomanip>
-#include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "ergolift/planner/posture_planner.hpp"
-#include "ergolift/scenario/atomic_file.hpp"
+#include "ergolift/scenario/references.hpp"
 
 namespace ergolift::planner {
 
@@ -150,68 +146,56 @@ std::vector<Posture> sweep(PosturePlanner<S>& planner, const std::vector<double>
 
 namespace detail {
 
-inline std::string num(double v) {
-  std::ostringstream s;
-  s << std::setprecision(std::numeric_limits<double>::max_digits10) << v;
-  return s.str();
+inline Eigen::VectorXd vector_of(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
-inline std::string vec3(const Eigen::Vector3d& v) {
-  return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
-}
-inline std::string pose(const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.linear());
-  return "{position: " + vec3(X.translation()) + ", orientation: [" + num(q.w()) + ", " +
-         num(q.x()) + ", " + num(q.y()) + ", " + num(q.z()) + "]}";
-}
-template <std::size_t N>
-void named(std::ostream& o, const char* indent, const std::array<std::string_view, N>& names,
-           const std::vector<double>& v) {
-  for (std::size_t j = 0; j < N; ++j) o << indent << names[j] << ": " << num(v[j]) << "\n";
+
+inline scenario::AgentReference agent_reference(const Eigen::Isometry3d& X_IB, const std::vector<double>& s,
+                                                const std::vector<double>& tau) {
+  scenario::AgentReference a;
+  a.p_IB = X_IB.translation();
+  a.R_IB = X_IB.linear();
+  a.joints = vector_of(s);
+  a.torques = vector_of(tau);
+  return a;
 }
 
 }  // namespace detail
 
-// Writes the references file atomically (a temporary file in the same folder, then renamed).
-// Throws ergolift::InputError when the file cannot be written.
+// The sweep's postures as the references file holds them: poses, both agents' joints and
+// static torques, each contact's frame and wrench, the planner's cost and residual.
+template <class S>
+scenario::References references_of(const std::string& scenario_path, const PlannerSettings& settings,
+                                   const std::vector<Posture>& postures) {
+  scenario::References refs;
+  refs.scenario = S::name;
+  refs.scenario_file = scenario_path;
+  refs.torque_weights = {{settings.torque_weight_robot, settings.torque_weight_human}};
+  refs.poses = true;
+  refs.robot_joints.assign(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
+  refs.human_joints.assign(S::Human::joint_names.begin(), S::Human::joint_names.end());
+  for (const Posture& p : postures) {
+    scenario::ReferencePosture r;
+    r.height = p.result.height;
+    r.cost = p.result.cost;
+    r.residual = p.result.residual.value;
+    r.p_box = p.X_box.translation();
+    r.R_box = p.X_box.linear();
+    r.robot = detail::agent_reference(p.X_IB_robot, p.s_robot, p.tau_robot);
+    r.human = detail::agent_reference(p.X_IB_human, p.s_human, p.tau_human);
+    for (int i = 0; i < S::n_contacts; ++i)
+      r.contacts.push_back({std::string(S::contact_names[i]), p.X_contact[i].translation(), p.X_contact[i].linear(),
+                            p.wrench[i]});
+    refs.postures.push_back(std::move(r));
+  }
+  return refs;
+}
+
+// Writes the references file atomically; throws ergolift::InputError when it cannot.
 template <class S>
 void write_references(const std::string& path, const std::string& scenario_path,
                       const PlannerSettings& settings, const std::vector<Posture>& postures) {
-  using detail::num;
-  std::ostringstream o;
-  o << "# Reference postures of the coupled static optimisation (ergolift plan).\n"
-    << "# Format: host/planner/README.md. SI units, radians; poses in the inertial frame,\n"
-    << "# orientations as quaternions [w, x, y, z].\n";
-  o << "format: ergolift-references-1\n";
-  o << "scenario: " << S::name << "\n";
-  o << "scenario_file: \"" << scenario_path << "\"\n";
-  o << "torque_weights: {robot: " << num(settings.torque_weight_robot)
-    << ", human: " << num(settings.torque_weight_human) << "}\n";
-  o << "postures:\n";
-  for (const Posture& p : postures) {
-    const PostureResult& r = p.result;
-    o << "  - height: " << num(r.height) << "\n";
-    o << "    cost: " << num(r.cost) << "\n";
-    o << "    residual: " << num(r.residual.value) << "\n";
-    o << "    box: " << detail::pose(p.X_box) << "\n";
-    o << "    robot:\n      base: " << detail::pose(p.X_IB_robot) << "\n      joints:\n";
-    detail::named(o, "        ", S::Robot::joint_names, p.s_robot);
-    o << "      torques:\n";
-    detail::named(o, "        ", S::Robot::joint_names, p.tau_robot);
-    o << "    human:\n      base: " << detail::pose(p.X_IB_human) << "\n      joints:\n";
-    detail::named(o, "        ", S::Human::joint_names, p.s_human);
-    o << "      torques:\n";
-    detail::named(o, "        ", S::Human::joint_names, p.tau_human);
-    o << "    contacts:\n";
-    for (int i = 0; i < S::n_contacts; ++i) {
-      const auto& w = p.wrench[i];
-      o << "      " << S::contact_names[i] << ": {frame: " << detail::pose(p.X_contact[i])
-        << ", force: " << detail::vec3(w.head<3>()) << ", torque: " << detail::vec3(w.tail<3>())
-        << "}\n";
-    }
-  }
-  std::string error;
-  if (!write_file_atomically(path, o.str(), error))
-    throw ergolift::InputError(error + " (the references file)");
+  scenario::write_references(path, references_of<S>(scenario_path, settings, postures));
 }
 
 }  // namespace ergolift::planner

@@ -58,7 +58,7 @@ struct ClosedLoopSetup {
     if (!planned.empty()) {
       q_robot_start.p_IB = planned.front().robot.p_IB;
       q_robot_start.R_IB = planned.front().robot.R_IB;
-      q_robot_start.s = planned.front().robot.s;
+      q_robot_start.s = planned.front().robot.joints;
     } else if (opt.robot_whole_body) {
       q_robot_start = continue_to(low.inputs.q_robot, low.inputs.q_object.p_IB, p_box_low, control::Agent::robot,
                                   robot_squat);

@@ -13,8 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "ergolift/scenario/atomic_file.hpp"
-#include "ergolift/rt/trace.hpp"
+#include "ergolift/scenario/references.hpp"
 #include "ergolift/sim/closed_loop_setup.hpp"
 #include "ergolift/sim/human_motion.hpp"
 #include "ergolift/sim/person_driver.hpp"
@@ -33,7 +32,7 @@ std::vector<HumanPose> person_path(const ClosedLoopSetup<S>& setup) {
       HumanPose pose;
       pose.p_IB = pp.human.p_IB;
       pose.R_IB = pp.human.R_IB;
-      pose.s = pp.human.s;
+      pose.s = pp.human.joints;
       path.push_back(pose);
     }
   } else if (opt.human_at_handles) {
@@ -70,7 +69,7 @@ std::vector<Eigen::VectorXd> robot_reference_postures(const ClosedLoopSetup<S>& 
   const bool built_in = opt.motion == "lift" || opt.motion == "updown";
   std::vector<Eigen::VectorXd> postures;
   if (!setup.planned.empty()) {
-    for (const PlannedPosture& pp : setup.planned) postures.push_back(pp.robot.s);
+    for (const PlannedPosture& pp : setup.planned) postures.push_back(pp.robot.joints);
   } else if (opt.references_on_the_box_path && built_in) {
     RobotReferenceOptions ro;
     ro.postures = opt.reference_postures;
@@ -94,10 +93,8 @@ std::vector<Eigen::VectorXd> robot_reference_postures(const ClosedLoopSetup<S>& 
 template <class S>
 void write_robot_references(const std::string& path, const std::vector<Eigen::VectorXd>& postures) {
   if (path.empty()) return;
-  std::string error;
   const std::vector<std::string> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
-  if (!ergolift::write_file_atomically(path, rt::format_robot_references(names, postures), error))
-    throw std::runtime_error(error);
+  scenario::write_references(path, scenario::robot_references(names, postures));
 }
 
 }  // namespace ergolift::sim

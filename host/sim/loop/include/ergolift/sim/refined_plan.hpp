@@ -18,7 +18,7 @@ inline PlannedAgent blend(const PlannedAgent& a, const PlannedAgent& b, double f
   PlannedAgent c;
   c.p_IB = (1.0 - f) * a.p_IB + f * b.p_IB;
   c.R_IB = Eigen::Quaterniond(a.R_IB).slerp(f, Eigen::Quaterniond(b.R_IB)).toRotationMatrix();
-  c.s = (1.0 - f) * a.s + f * b.s;
+  c.joints = (1.0 - f) * a.joints + f * b.joints;
   return c;
 }
 
@@ -30,12 +30,12 @@ PlannedAgent at_the_handles(const PlannedAgent& a, const PlannedPosture& at, con
   rbd::Configuration<Model> q;
   q.p_IB = a.p_IB;
   q.R_IB = a.R_IB;
-  q.s = a.s;
+  q.s = a.joints;
   q = posture_at_handles<S>(agent, q, handle_positions<S>(agent, at.p_box, at.R_box), options);
   PlannedAgent out;
   out.p_IB = q.p_IB;
   out.R_IB = q.R_IB;
-  out.s = q.s;
+  out.joints = q.s;
   return out;
 }
 

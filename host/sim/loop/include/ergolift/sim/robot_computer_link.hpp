@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "ergolift/scenario/atomic_file.hpp"
+#include "ergolift/scenario/references.hpp"
 #include "ergolift/platform/candump_log.hpp"
 #include "ergolift/platform/memory_bus.hpp"
 #include "ergolift/platform/udp_socket.hpp"
@@ -147,7 +148,7 @@ class RobotComputerLink {
     if (!platform::write_candump(o_.trace_dir + "/can.log", recording_->log(), error) ||
         !ergolift::write_file_atomically(o_.trace_dir + "/cycles.csv", rt::format_cycles(names, rows_), error) ||
         !ergolift::write_file_atomically(o_.trace_dir + "/references.yaml",
-                                         rt::format_robot_references(o_.references_joints, o_.references), error))
+                                         scenario::format_references(scenario::robot_references(o_.references_joints, o_.references)), error))
       throw std::runtime_error(error);
   }
 
