@@ -79,17 +79,15 @@ std::string format_candump_line(const can::Frame& f, std::string_view interface,
   return s;
 }
 
-bool parse_candump_line(std::string_view line, can::Frame& f, std::string& interface,
-                        bool& fdf_marker, std::string& error) {
-  f = can::Frame{};
-  fdf_marker = false;
-  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-  // (seconds.microseconds)
+namespace {
+
+// "(seconds.microseconds)": the frame's time in nanoseconds since the epoch.
+bool parse_timestamp(std::string_view line, can::Frame& f, std::size_t& close, std::string& error) {
   if (line.empty() || line.front() != '(') {
     error = "expected '(seconds.microseconds)' at the start";
     return false;
   }
-  const std::size_t close = line.find(')');
+  close = line.find(')');
   const std::size_t dot = line.find('.');
   if (close == std::string_view::npos || dot == std::string_view::npos || dot > close) {
     error = "expected '(seconds.microseconds)' at the start";
@@ -109,23 +107,11 @@ bool parse_candump_line(std::string_view line, can::Frame& f, std::string& inter
   const long long s = std::stoll(std::string(sec));
   const long long u = std::stoll(std::string(usec));
   f.timestamp_ns = (s * 1'000'000 + u) * 1000;
-  // interface
-  std::size_t p = close + 1;
-  if (p >= line.size() || line[p] != ' ') {
-    error = "expected a space after the timestamp";
-    return false;
-  }
-  while (p < line.size() && line[p] == ' ') ++p;
-  const std::size_t name_end = line.find(' ', p);
-  if (name_end == std::string_view::npos || name_end == p) {
-    error = "expected an interface name and a frame";
-    return false;
-  }
-  interface.assign(line.substr(p, name_end - p));
-  std::string_view frame = line.substr(name_end + 1);
-  while (!frame.empty() && frame.back() == ' ') frame.remove_suffix(1);
-  // identifier
-  const std::size_t hash = frame.find('#');
+  return true;
+}
+
+// The identifier before '#': 3 hex digits (11 bits) or 8 (29 bits, or an error frame).
+bool parse_identifier(std::string_view frame, std::size_t hash, can::Frame& f, std::string& error) {
   if (hash != 3 && hash != 8) {
     error = "identifier must have 3 (11-bit) or 8 (29-bit) hex digits before '#'";
     return false;
@@ -156,39 +142,47 @@ bool parse_candump_line(std::string_view line, can::Frame& f, std::string& inter
     f.flags |= can::frame_flag::extended;
     f.id = id;
   }
-  std::string_view rest = frame.substr(hash + 1);
-  if (!rest.empty() && rest.front() == 'R') {
-    if (f.is_error()) {
-      error = "an error frame cannot be a remote request";
-      return false;
-    }
-    f.flags |= can::frame_flag::remote;
-    if (rest.size() == 2 && rest[1] >= '0' && rest[1] <= '8') {
-      f.length = static_cast<std::uint8_t>(rest[1] - '0');
-    } else if (rest.size() != 1) {
-      error = "remote request must be 'R' or 'R' and a length digit 0..8";
-      return false;
-    }
-    return true;
+  return true;
+}
+
+// "R" or "R<length>" after '#': a remote request.
+bool parse_remote(std::string_view rest, can::Frame& f, std::string& error) {
+  if (f.is_error()) {
+    error = "an error frame cannot be a remote request";
+    return false;
   }
-  std::size_t max = can::kClassicMaxLength;
-  if (!rest.empty() && rest.front() == '#') {
-    if (f.is_error()) {
-      error = "an error frame cannot be CAN FD";
-      return false;
-    }
-    if (rest.size() < 2 || nibble(rest[1]) < 0 || nibble(rest[1]) > 7) {
-      error = "CAN FD frame needs a flags digit 0..7 after '##'";
-      return false;
-    }
-    const int flags = nibble(rest[1]);
-    f.flags |= can::frame_flag::fd;
-    if ((flags & 1) != 0) f.flags |= can::frame_flag::bit_rate_switch;
-    if ((flags & 2) != 0) f.flags |= can::frame_flag::error_state;
-    fdf_marker = (flags & 4) != 0;
-    rest.remove_prefix(2);
-    max = can::kFdMaxLength;
+  f.flags |= can::frame_flag::remote;
+  if (rest.size() == 2 && rest[1] >= '0' && rest[1] <= '8') {
+    f.length = static_cast<std::uint8_t>(rest[1] - '0');
+  } else if (rest.size() != 1) {
+    error = "remote request must be 'R' or 'R' and a length digit 0..8";
+    return false;
   }
+  return true;
+}
+
+// "#<flags>" after '#': CAN FD, its flags digit consumed from `rest`.
+bool parse_fd_flags(std::string_view& rest, can::Frame& f, bool& fdf_marker, std::string& error) {
+  if (f.is_error()) {
+    error = "an error frame cannot be CAN FD";
+    return false;
+  }
+  if (rest.size() < 2 || nibble(rest[1]) < 0 || nibble(rest[1]) > 7) {
+    error = "CAN FD frame needs a flags digit 0..7 after '##'";
+    return false;
+  }
+  const int flags = nibble(rest[1]);
+  f.flags |= can::frame_flag::fd;
+  if ((flags & 1) != 0) f.flags |= can::frame_flag::bit_rate_switch;
+  if ((flags & 2) != 0) f.flags |= can::frame_flag::error_state;
+  fdf_marker = (flags & 4) != 0;
+  rest.remove_prefix(2);
+  return true;
+}
+
+// The data bytes: pairs of hex digits, '.' between bytes allowed.
+bool parse_data(std::string_view rest, can::Frame& f, std::string& error) {
+  const std::size_t max = f.is_fd() ? can::kFdMaxLength : can::kClassicMaxLength;
   std::size_t length = 0;
   for (std::size_t i = 0; i < rest.size();) {
     if (rest[i] == '.') {
@@ -217,6 +211,37 @@ bool parse_candump_line(std::string_view line, can::Frame& f, std::string& inter
   }
   f.length = static_cast<std::uint8_t>(length);
   return true;
+}
+
+}  // namespace
+
+bool parse_candump_line(std::string_view line, can::Frame& f, std::string& interface,
+                        bool& fdf_marker, std::string& error) {
+  f = can::Frame{};
+  fdf_marker = false;
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  std::size_t close = 0;
+  if (!parse_timestamp(line, f, close, error)) return false;
+  std::size_t p = close + 1;
+  if (p >= line.size() || line[p] != ' ') {
+    error = "expected a space after the timestamp";
+    return false;
+  }
+  while (p < line.size() && line[p] == ' ') ++p;
+  const std::size_t name_end = line.find(' ', p);
+  if (name_end == std::string_view::npos || name_end == p) {
+    error = "expected an interface name and a frame";
+    return false;
+  }
+  interface.assign(line.substr(p, name_end - p));
+  std::string_view frame = line.substr(name_end + 1);
+  while (!frame.empty() && frame.back() == ' ') frame.remove_suffix(1);
+  const std::size_t hash = frame.find('#');
+  if (!parse_identifier(frame, hash, f, error)) return false;
+  std::string_view rest = frame.substr(hash + 1);
+  if (!rest.empty() && rest.front() == 'R') return parse_remote(rest, f, error);
+  if (!rest.empty() && rest.front() == '#' && !parse_fd_flags(rest, f, fdf_marker, error)) return false;
+  return parse_data(rest, f, error);
 }
 
 bool parse_candump(std::string_view text, const std::string& path, CandumpLog& log,

@@ -100,18 +100,9 @@ YAML::Node child(const YAML::Node& node, const char* key) {
   return node[key];
 }
 
-DrivesConfig read(const YAML::Node& root, const std::string& path) {
-  const Reader r(path);
-  if (!root.IsMap()) r.fail(root, "(top level)", "expected a map");
-  const YAML::Node drives = root["drives"];
-  if (!drives.IsDefined() || drives.IsNull()) r.fail(root, "(top level)", "no 'drives' section");
-  r.only_keys(drives, "drives",
-              {"loop_rate", "load_limit", "bit_stuffing", "heartbeat_period", "heartbeat_timeout",
-               "feedback_timeout_cycles", "buses", "joints"});
-  DrivesConfig c;
-  c.path = path;
-  c.line = r.line(drives);
-
+// The loop rate (agreeing with parameters.control_period), the bus load limit, the bit
+// stuffing assumed and the timeouts.
+void read_timing(const Reader& r, const YAML::Node& root, const YAML::Node& drives, DrivesConfig& c) {
   const YAML::Node period = child(child(root, "parameters"), "control_period");
   if (drives["loop_rate"]) {
     c.loop_rate = r.positive(drives["loop_rate"], "drives.loop_rate");
@@ -152,7 +143,10 @@ DrivesConfig read(const YAML::Node& root, const std::string& path) {
   if (drives["feedback_timeout_cycles"])
     c.feedback_timeout_cycles = static_cast<std::uint32_t>(
         r.integer(drives["feedback_timeout_cycles"], "drives.feedback_timeout_cycles", 1, 1000000));
+}
 
+// drives.buses: each bus once, each interface once.
+YAML::Node read_buses(const Reader& r, const YAML::Node& drives, DrivesConfig& c) {
   const YAML::Node buses = r.required(drives, "drives", "buses");
   if (!buses.IsSequence() || buses.size() == 0)
     r.fail(buses, "drives.buses", "expected a non-empty list of buses");
@@ -170,51 +164,60 @@ DrivesConfig read(const YAML::Node& root, const std::string& path) {
     }
     c.buses.push_back(b);
   }
+  return buses;
+}
 
+// One entry of drives.joints: its bus, node and scaling, against the joints read before it.
+JointDriveConfig read_joint(const Reader& r, const YAML::Node& key, const YAML::Node& n, const DrivesConfig& c) {
+  JointDriveConfig j;
+  j.name = r.text(key, "drives.joints");
+  const std::string field = "drives.joints." + j.name;
+  r.only_keys(n, field,
+              {"bus", "node", "counts_per_revolution", "gear_ratio", "rated_torque", "sign",
+               "offset"});
+  j.line = r.line(key);
+  const YAML::Node bus = r.required(n, field, "bus");
+  const std::string bus_name = r.text(bus, field + ".bus");
+  bool found = false;
+  for (std::size_t b = 0; b < c.buses.size(); ++b)
+    if (c.buses[b].name == bus_name) {
+      j.bus = b;
+      found = true;
+    }
+  if (!found) r.fail(bus, field + ".bus", "no bus named '" + bus_name + "'");
+  const YAML::Node node = r.required(n, field, "node");
+  j.node = static_cast<std::uint8_t>(r.integer(node, field + ".node", 1, 127));
+  j.scaling.counts_per_revolution =
+      r.positive(r.required(n, field, "counts_per_revolution"), field + ".counts_per_revolution");
+  j.scaling.gear_ratio = r.positive(r.required(n, field, "gear_ratio"), field + ".gear_ratio");
+  j.scaling.rated_torque =
+      r.positive(r.required(n, field, "rated_torque"), field + ".rated_torque");
+  if (n["sign"]) {
+    j.scaling.sign = r.number(n["sign"], field + ".sign");
+    if (j.scaling.sign != 1.0 && j.scaling.sign != -1.0)
+      r.fail(n["sign"], field + ".sign", "expected 1 or -1, got '" + n["sign"].Scalar() + "'");
+  }
+  if (n["offset"]) j.scaling.offset = r.number(n["offset"], field + ".offset");
+  for (const auto& other : c.joints) {
+    if (other.name == j.name) r.fail(key, field, "joint listed twice");
+    if (other.bus == j.bus && other.node == j.node)
+      r.fail(node, field + ".node",
+             "node " + std::to_string(j.node) + " is already " + other.name + "'s on bus '" +
+                 bus_name + "'");
+  }
+  return j;
+}
+
+// drives.joints: a map from each joint's name to its drive.
+void read_joints(const Reader& r, const YAML::Node& drives, DrivesConfig& c) {
   const YAML::Node joints = r.required(drives, "drives", "joints");
   if (!joints.IsMap() || joints.size() == 0)
     r.fail(joints, "drives.joints", "expected a map from joint name to its drive");
-  for (const auto& kv : joints) {
-    JointDriveConfig j;
-    j.name = r.text(kv.first, "drives.joints");
-    const std::string field = "drives.joints." + j.name;
-    const YAML::Node& n = kv.second;
-    r.only_keys(n, field,
-                {"bus", "node", "counts_per_revolution", "gear_ratio", "rated_torque", "sign",
-                 "offset"});
-    j.line = r.line(kv.first);
-    const YAML::Node bus = r.required(n, field, "bus");
-    const std::string bus_name = r.text(bus, field + ".bus");
-    bool found = false;
-    for (std::size_t b = 0; b < c.buses.size(); ++b)
-      if (c.buses[b].name == bus_name) {
-        j.bus = b;
-        found = true;
-      }
-    if (!found) r.fail(bus, field + ".bus", "no bus named '" + bus_name + "'");
-    const YAML::Node node = r.required(n, field, "node");
-    j.node = static_cast<std::uint8_t>(r.integer(node, field + ".node", 1, 127));
-    j.scaling.counts_per_revolution =
-        r.positive(r.required(n, field, "counts_per_revolution"), field + ".counts_per_revolution");
-    j.scaling.gear_ratio = r.positive(r.required(n, field, "gear_ratio"), field + ".gear_ratio");
-    j.scaling.rated_torque =
-        r.positive(r.required(n, field, "rated_torque"), field + ".rated_torque");
-    if (n["sign"]) {
-      j.scaling.sign = r.number(n["sign"], field + ".sign");
-      if (j.scaling.sign != 1.0 && j.scaling.sign != -1.0)
-        r.fail(n["sign"], field + ".sign", "expected 1 or -1, got '" + n["sign"].Scalar() + "'");
-    }
-    if (n["offset"]) j.scaling.offset = r.number(n["offset"], field + ".offset");
-    for (const auto& other : c.joints) {
-      if (other.name == j.name) r.fail(kv.first, field, "joint listed twice");
-      if (other.bus == j.bus && other.node == j.node)
-        r.fail(node, field + ".node",
-               "node " + std::to_string(j.node) + " is already " + other.name + "'s on bus '" +
-                   bus_name + "'");
-    }
-    c.joints.push_back(j);
-  }
+  for (const auto& kv : joints) c.joints.push_back(read_joint(r, kv.first, kv.second, c));
+}
 
+// A bus that packs its commands into one frame: its COB-ID free and its drives fitting it.
+void check_packing(const Reader& r, const YAML::Node& buses, const DrivesConfig& c) {
   for (std::size_t b = 0; b < c.buses.size(); ++b) {
     const BusConfig& bus = c.buses[b];
     std::size_t count = 0;
@@ -232,8 +235,12 @@ DrivesConfig read(const YAML::Node& root, const std::string& path) {
              std::to_string(count) + " drives do not fit one packed command frame (at most " +
                  std::to_string(can::pdo::kMaxPackedDrives) + ")");
   }
+}
 
-  // Against the robot's driven joints, when the file has them.
+// Against the robot's driven joints, when the file has them: each has a drive, each drive
+// is a driven joint, and the drives take the driven joints' order.
+void order_as_driven(const Reader& r, const YAML::Node& root, DrivesConfig& c) {
+  const YAML::Node joints = child(child(root, "drives"), "joints");
   const YAML::Node driven = child(child(child(root, "agents"), "robot"), "driven_joints");
   if (driven.IsDefined() && driven.IsSequence()) {
     std::vector<JointDriveConfig> ordered;
@@ -256,6 +263,25 @@ DrivesConfig read(const YAML::Node& root, const std::string& path) {
     }
     c.joints = std::move(ordered);
   }
+}
+
+DrivesConfig read(const YAML::Node& root, const std::string& path) {
+  const Reader r(path);
+  if (!root.IsMap()) r.fail(root, "(top level)", "expected a map");
+  const YAML::Node drives = root["drives"];
+  if (!drives.IsDefined() || drives.IsNull()) r.fail(root, "(top level)", "no 'drives' section");
+  r.only_keys(drives, "drives",
+              {"loop_rate", "load_limit", "bit_stuffing", "heartbeat_period", "heartbeat_timeout",
+               "feedback_timeout_cycles", "buses", "joints"});
+  DrivesConfig c;
+  c.path = path;
+  c.line = r.line(drives);
+
+  read_timing(r, root, drives, c);
+  const YAML::Node buses = read_buses(r, drives, c);
+  read_joints(r, drives, c);
+  check_packing(r, buses, c);
+  order_as_driven(r, root, c);
   return c;
 }
 

@@ -163,40 +163,39 @@ class Builder {
     joints_.push_back({frame + "_fixed_joint", false, parent, frame, xyz, {}, 0, 0, 0, 0});
   }
 
+  // Every segment but the pelvis rounded to 1 mg; the pelvis takes the rest, so that the
+  // written masses add up to the body mass.
+  long long pelvis_mg() const {
+    return total_mg_ - (mg(t_.head) + mg(t_.upper_trunk) + mg(t_.middle_trunk) +
+                        2 * (mg(t_.upper_arm) + mg(t_.forearm) + mg(t_.hand) + mg(t_.thigh) +
+                             mg(t_.shank) + mg(t_.foot)));
+  }
+  // The trunk's segments are boxes of depth trunk_depth_ratio × width, the limbs cylinders,
+  // of the body's density.
+  static double box_width(long long m, double l) {
+    return std::sqrt(kg(m) / (density_kg_m3 * l * trunk_depth_ratio));
+  }
+  static double cylinder_radius(long long m, double l) {
+    return std::sqrt(kg(m) / (density_kg_m3 * std::numbers::pi * l));
+  }
+
   void build() {
+    const double w_ut = build_trunk_and_head();
+    build_arms(w_ut);
+    build_legs();
+  }
+
+  // Pelvis, lumbar and thorax joints, the trunk's segments and the head; returns the upper
+  // trunk's width, which places the shoulders.
+  double build_trunk_and_head() {
     const SegmentRow& H = t_.head;
     const SegmentRow& UT = t_.upper_trunk;
     const SegmentRow& MT = t_.middle_trunk;
     const SegmentRow& LT = t_.lower_trunk;
-    const SegmentRow& UA = t_.upper_arm;
-    const SegmentRow& FA = t_.forearm;
-    const SegmentRow& HA = t_.hand;
-    const SegmentRow& TH = t_.thigh;
-    const SegmentRow& SH = t_.shank;
-    const SegmentRow& FO = t_.foot;
-
-    // Masses: every segment but the pelvis rounded to 1 mg; the pelvis takes the rest, so
-    // that the written masses add up to the body mass.
-    const long long m_head = mg(H), m_ut = mg(UT), m_mt = mg(MT);
-    const long long m_ua = mg(UA), m_fa = mg(FA), m_ha = mg(HA);
-    const long long m_th = mg(TH), m_sh = mg(SH), m_fo = mg(FO);
-    const long long m_pelvis =
-        total_mg_ - (m_head + m_ut + m_mt + 2 * (m_ua + m_fa + m_ha + m_th + m_sh + m_fo));
-
+    const long long m_head = mg(H), m_ut = mg(UT), m_mt = mg(MT), m_pelvis = pelvis_mg();
     const double l_head = len(H), l_ut = len(UT), l_mt = len(MT), l_lt = len(LT);
-    const double l_ua = len(UA), l_fa = len(FA), l_ha = len(HA);
-    const double l_th = len(TH), l_sh = len(SH), l_fo = len(FO);
-    const double h_ankle = of_stature(ankle_height_fraction);
     const double neck_gap = of_stature(neck_gap_fraction);
 
-    auto box_width = [&](long long m, double l) {
-      return std::sqrt(kg(m) / (density_kg_m3 * l * trunk_depth_ratio));
-    };
-    auto cylinder_radius = [&](long long m, double l) {
-      return std::sqrt(kg(m) / (density_kg_m3 * std::numbers::pi * l));
-    };
-
-    // Trunk and head.
     const double w_lt = box_width(m_pelvis, l_lt), w_mt = box_width(m_mt, l_mt),
                  w_ut = box_width(m_ut, l_ut);
     Link& pelvis = segment("pelvis", m_pelvis, {0, 0, l_lt * (1 - LT.com_fraction)},
@@ -239,7 +238,17 @@ class Builder {
     fixed("upper_trunk", "upper_trunk_imu", {trunk_depth_ratio * w_ut / 2, 0, l_ut / 2});
     fixed("head", "head_imu", {r_skull, 0, l_head - r_skull});
 
-    // Arms.
+    return w_ut;
+  }
+
+  // Shoulders (three joints), elbow, forearm pronation-supination and wrist, each side.
+  void build_arms(double w_ut) {
+    const SegmentRow& UA = t_.upper_arm;
+    const SegmentRow& FA = t_.forearm;
+    const SegmentRow& HA = t_.hand;
+    const long long m_ua = mg(UA), m_fa = mg(FA), m_ha = mg(HA);
+    const double l_ua = len(UA), l_fa = len(FA), l_ha = len(HA), l_ut = len(t_.upper_trunk);
+
     const double r_ua = cylinder_radius(m_ua, l_ua), r_fa = cylinder_radius(m_fa, l_fa);
     const double hand_length = 2 * l_ha;  // wrist to finger tips
     const double hand_width = hand_width_ratio * l_ha;
@@ -282,7 +291,17 @@ class Builder {
       fixed(p + "hand_segment", p + "hand_imu", {0, s * hand_thickness / 2, -l_ha / 2});
     }
 
-    // Legs.
+  }
+
+  // Hips (three joints), knee and ankle (two), the shoe's sole and its sensors, each side.
+  void build_legs() {
+    const SegmentRow& TH = t_.thigh;
+    const SegmentRow& SH = t_.shank;
+    const SegmentRow& FO = t_.foot;
+    const long long m_th = mg(TH), m_sh = mg(SH), m_fo = mg(FO);
+    const double l_th = len(TH), l_sh = len(SH), l_fo = len(FO);
+    const double h_ankle = of_stature(ankle_height_fraction);
+
     const double hip_y = of_stature(hip_half_width_fraction);
     const double r_th = std::fmin(cylinder_radius(m_th, l_th), 0.95 * hip_y);
     const double r_sh = cylinder_radius(m_sh, l_sh);
