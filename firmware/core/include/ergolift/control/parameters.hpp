@@ -29,7 +29,8 @@ struct ControllerParameters {
 
   double period = scenario::defaults::control_period[0];  // s
 
-  // Robot momentum task: Ldot* = Ldot_des - K_d (L - L_des), linear then angular. The
+  // Robot momentum task: Ldot* = -K_d (L - L_des), linear then angular (the paper's L̇_des
+  // feed-forward is zero: the references are postures, not momentum trajectories). The
   // linear momentum reference carries the CoM error: L_des = [m (pdot_G,des +
   // K_com (p_G,des - p_G)); 0], which makes the CoM track the posture's CoM.
   Vector6d robot_momentum_gain = parameter_defaults::vector<6>(scenario::defaults::robot_momentum_gain);
