@@ -5,6 +5,7 @@ add_library(ergolift_platform_can STATIC
   src/udp_socket.cpp
   src/udp_tunnel.cpp
   src/socketcan.cpp
+  src/socketcan_channels.cpp
   src/candump_log.cpp
   src/drives_config.cpp
   src/drives_table_emitter.cpp

@@ -15,7 +15,8 @@ add_executable(test_can_platform
   candump_log_test.cpp
   transport_test.cpp
   drives_config_test.cpp
-  bus_plan_test.cpp)
+  bus_plan_test.cpp
+  socketcan_channels_test.cpp)
 target_link_libraries(test_can_platform PRIVATE ergolift_platform_can ergolift_sim_drives
                       ergolift_test_heap_counter GTest::gtest_main)
 target_compile_definitions(test_can_platform PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
