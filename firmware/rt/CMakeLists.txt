@@ -11,9 +11,11 @@ set(ERGOLIFT_RT_SCENARIO paper CACHE STRING "Generated scenario ergolift-rt is b
 # a parameters file and the references file, never a scenario or a URDF.
 ergolift_generate_drives(NAME ${ERGOLIFT_RT_SCENARIO}
   SCENARIO ${CMAKE_SOURCE_DIR}/models/scenarios/${ERGOLIFT_RT_SCENARIO}.yaml)
-add_executable(ergolift-rt main.cpp bench.cpp run.cpp)
+find_package(Threads REQUIRED)
+add_executable(ergolift-rt main.cpp bench.cpp run.cpp run_realtime.cpp)
 target_link_libraries(ergolift-rt PRIVATE ergolift_config ergolift_controller_${ERGOLIFT_RT_SCENARIO}
-                      ergolift_drives_${ERGOLIFT_RT_SCENARIO} ergolift_heap_counter ergolift_rt)
+                      ergolift_drives_${ERGOLIFT_RT_SCENARIO} ergolift_heap_counter ergolift_rt
+                      ergolift_platform_realtime Threads::Threads)
 target_compile_definitions(ergolift-rt PRIVATE
   ERGOLIFT_RT_CONTROLLER_HEADER="ergolift/gen/${ERGOLIFT_RT_SCENARIO}/controller.hpp"
   ERGOLIFT_RT_DRIVES_HEADER="ergolift/gen/${ERGOLIFT_RT_SCENARIO}/drives.hpp"

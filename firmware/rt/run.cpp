@@ -1,4 +1,5 @@
-// ergolift-rt run: the robot computer's loop — the drives' master and the controller — on
+// ergolift-rt run: the robot computer's loop — the drives' master and the controller. In
+// lockstep (--clock lockstep, the default; --clock realtime: run_realtime.cpp) on
 //   --can udp:LOCAL:PEER   the UDP tunnel to `ergolift sim --drives udp:…`, in lockstep with
 //                          the simulator's clock; the other sensors over --sensors udp:LOCAL:PEER;
 //   --can replay:DIR       a hardware-in-loop trace (trace.hpp): the drives' frames and the
@@ -18,9 +19,7 @@
 
 #include ERGOLIFT_RT_CONTROLLER_HEADER  // first: the controller is compiled once, in its library
 #include ERGOLIFT_RT_DRIVES_HEADER
-#include "ergolift/config/controller_config.hpp"
-#include "ergolift/platform/drives_table.hpp"
-#include "ergolift/scenario/references.hpp"
+#include "run_setup.hpp"
 #include "ergolift/platform/candump_log.hpp"
 #include "ergolift/platform/udp_socket.hpp"
 #include "ergolift/platform/udp_tunnel.hpp"
@@ -30,96 +29,10 @@
 namespace ergolift::rt {
 namespace {
 
-using S = ERGOLIFT_RT_SCENARIO_TYPE;
-using Computer = RobotComputer<S>;
-
-struct Options {
-  std::string parameters;  // empty: the generated scenario's
-  std::string references;
-  std::string can;      // udp:LOCAL:PEER | replay:DIR
-  std::string sensors;  // udp:LOCAL:PEER
-  std::string record;
-  int torque_tolerance = 2;
-  int timeout_ms = 10000;
-};
-
-constexpr const char* kUsage =
-    "usage: ergolift-rt run --can udp:LOCAL:PEER --sensors udp:LOCAL:PEER --references FILE\n"
-    "                       [--parameters FILE] [--record FILE] [--timeout-ms N]\n"
-    "       ergolift-rt run --can replay:DIR [--parameters FILE] [--record FILE] [--torque-tolerance N]\n";
-
-bool parse_int(const char* text, int& v, int min) {
-  if (text == nullptr) return false;
-  char* end = nullptr;
-  const long x = std::strtol(text, &end, 10);
-  if (*text == '\0' || *end != '\0' || x < min || x > 1000000000) return false;
-  v = static_cast<int>(x);
-  return true;
-}
-
-bool parse(int argc, char** argv, Options& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
-    auto text = [&](std::string& field) {
-      if (v == nullptr) return false;
-      field = v;
-      ++i;
-      return true;
-    };
-    bool ok = true;
-    if (a == "--parameters") ok = text(o.parameters);
-    else if (a == "--references") ok = text(o.references);
-    else if (a == "--can") ok = text(o.can);
-    else if (a == "--sensors") ok = text(o.sensors);
-    else if (a == "--record") ok = text(o.record);
-    else if (a == "--torque-tolerance") ok = parse_int(v, o.torque_tolerance, 0) && ++i;
-    else if (a == "--timeout-ms") ok = parse_int(v, o.timeout_ms, 1) && ++i;
-    else {
-      std::cerr << "ergolift-rt run: unknown option '" << a << "'\n" << kUsage;
-      return false;
-    }
-    if (!ok) {
-      std::cerr << "ergolift-rt run: " << a << ": missing or invalid value '" << (v ? v : "") << "'\n";
-      return false;
-    }
-  }
-  if (o.can.empty()) {
-    std::cerr << "ergolift-rt run: --can is required\n" << kUsage;
-    return false;
-  }
-  return true;
-}
-
 bool parse_udp(const std::string& option, const std::string& text, std::uint16_t& local, std::uint16_t& peer) {
   if (platform::parse_udp_ports(text, local, peer)) return true;
   std::cerr << "ergolift-rt run: " << option << ": '" << text << "' is not udp:LOCAL_PORT:PEER_PORT\n";
   return false;
-}
-
-// The compiled-in drives and controller parameters (over which the parameters file, if
-// any), with the given reference postures.
-bool configure(const Options& o, const std::string& references, Computer& computer,
-               platform::DrivesConfig& drives) {
-  try {
-    const scenario::ParameterSet set =
-        o.parameters.empty() ? config::generated_parameters<S>()
-                             : scenario::read_parameters_file(o.parameters, config::generated_parameters<S>());
-    const std::string source = o.parameters.empty() ? "(compiled-in parameters)" : o.parameters;
-    auto parameters = config::controller_parameters<S>(set, source, source + ": ");
-    std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
-    config::set_postures(parameters, scenario::read_robot_postures(references, names), references);
-    drives = platform::drives_config(ERGOLIFT_RT_DRIVES_TYPE::table);
-    std::string error;
-    if (!computer.configure(drives, parameters, error)) {
-      std::cerr << "error: " << error << "\n";
-      return false;
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return false;
-  }
-  return true;
 }
 
 // The master's events of the last cycle on stderr, one line each (NMT state changes of the
@@ -320,10 +233,21 @@ int run_udp(const Options& o) {
 
 int run_loop(int argc, char** argv) {
   Options o;
-  if (!parse(argc, argv, o)) return 2;
+  if (!parse_run_options(argc, argv, o)) return 2;
+  if (o.clock == "realtime") {
+    if (o.can.rfind("replay:", 0) == 0) {
+      std::cerr << "ergolift-rt run: --can " << o.can << ": a trace is replayed on its own clock (--clock lockstep)\n";
+      return 2;
+    }
+    return run_realtime(o);
+  }
   if (o.can.rfind("replay:", 0) == 0) return run_replay(o, o.can.substr(7));
   if (o.can.rfind("udp:", 0) == 0) return run_udp(o);
-  std::cerr << "ergolift-rt run: --can: '" << o.can << "' is neither udp:LOCAL:PEER nor replay:DIR\n";
+  if (o.can.rfind("socketcan", 0) == 0) {
+    std::cerr << "ergolift-rt run: --can " << o.can << ": real drives run on the own clock (--clock realtime)\n";
+    return 2;
+  }
+  std::cerr << "ergolift-rt run: --can: '" << o.can << "' is none of udp:LOCAL:PEER, replay:DIR, socketcan[:LIST]\n";
   return 2;
 }
 

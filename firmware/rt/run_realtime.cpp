@@ -1,0 +1,180 @@
+// ergolift-rt run --clock realtime: the robot computer on its own clock. The loop thread
+// wakes at the scenario's period (PeriodicClock: clock_nanosleep on absolute deadlines),
+// on SCHED_FIFO with its memory locked and pinned to a CPU where permitted; the drives are
+// on SocketCAN (or the UDP tunnel, on the receiver's clock). This stage of a bring-up
+// enables every drive and holds it at zero torque (the robot on its gantry); the cycle
+// does no I/O but the transport's: the master's events leave it through a bounded
+// lock-free queue to a logger thread that prints them, and a full queue drops and counts.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include ERGOLIFT_RT_CONTROLLER_HEADER  // first: the controller is compiled once, in its library
+#include ERGOLIFT_RT_DRIVES_HEADER
+#include "run_setup.hpp"
+#include "ergolift/handoff/spsc_queue.hpp"
+#include "ergolift/platform/periodic_clock.hpp"
+#include "ergolift/platform/realtime_setup.hpp"
+#include "ergolift/platform/socketcan_channels.hpp"
+#include "ergolift/platform/udp_tunnel.hpp"
+
+namespace ergolift::rt {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop.store(true, std::memory_order_relaxed); }
+
+struct LoggedEvent {
+  can::Event event;
+  std::uint64_t cycle = 0;
+};
+using EventQueue = handoff::SpscQueue<LoggedEvent, 1024>;
+
+// The drives' transport named by --can: nullptr after one line on stderr.
+std::unique_ptr<platform::Transport> open_transport(const Options& o, const platform::DrivesConfig& drives) {
+  std::string error;
+  if (o.can.rfind("socketcan", 0) == 0) {
+    std::string reason;
+    if (!platform::SocketCanTransport::available(reason)) {
+      std::cerr << "error: --can " << o.can << ": this kernel has no SocketCAN (" << reason << ")\n";
+      return nullptr;
+    }
+    std::vector<platform::SocketCanChannel> channels;
+    if (!platform::socketcan_channels(o.can, drives.buses, channels, error)) {
+      std::cerr << "error: " << error << "\n";
+      return nullptr;
+    }
+    auto t = platform::SocketCanTransport::open(channels, error);
+    if (!t) std::cerr << "error: --can " << o.can << ": " << error << "\n";
+    return t;
+  }
+  platform::UdpTunnelSettings ts;
+  if (!platform::parse_udp_ports(o.can, ts.local_port, ts.peer_port)) {
+    std::cerr << "error: --can '" << o.can << "' is neither socketcan[:LIST] nor udp:LOCAL_PORT:PEER_PORT\n";
+    return nullptr;
+  }
+  ts.keep_sender_timestamps = false;  // the robot computer's clock
+  for (const auto& b : drives.buses) ts.channels.push_back(b.kind);
+  auto t = platform::UdpTunnel::open(ts, error);
+  if (!t) std::cerr << "error: --can " << o.can << ": " << error << "\n";
+  return t;
+}
+
+// Prints the queued events until `done`, then what is left.
+void log_events(EventQueue& queue, const DriveBus& drives, const std::atomic<bool>& done) {
+  LoggedEvent e;
+  for (;;) {
+    const bool finished = done.load(std::memory_order_acquire);
+    while (queue.pop(e)) {
+      if (e.event.kind == can::EventKind::nmt_state) continue;
+      std::cerr << "event: cycle " << e.cycle << ": " << drives.describe(e.event) << "\n";
+    }
+    if (finished) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+// The process's real-time setup: each item refused one warning line, or with --require-rt
+// an error. False when required and refused.
+bool acquire(const Options& o) {
+  platform::RealtimeRequest request;
+  request.fifo_priority = o.priority;
+  request.cpu = o.cpu;
+  request.require = o.require_rt;
+  const platform::RealtimeGrant grant = platform::acquire_realtime(request);
+  for (const auto& line : grant.refused) std::cerr << (grant.ok ? "warning: " : "error: --require-rt: ") << line << "\n";
+  return grant.ok;
+}
+
+struct HoldSummary {
+  std::uint64_t cycles = 0;
+  long enabled_at = -1;        // the first cycle with every drive enabled and fresh
+  std::uint64_t not_ready_after_enable = 0;  // cycles that lost it again
+  std::uint64_t fault_cycles = 0;
+  std::int64_t work_max_ns = 0;  // the longest cycle's work, from its wake-up
+};
+
+// The loop: on each deadline the drives' answers in, the master updated, zero torques and
+// SYNC out. Allocation-free after the first cycle.
+HoldSummary hold_drives(const Options& o, DriveBus& drives, platform::Transport& t, platform::PeriodicClock& clock,
+                        EventQueue& queue) {
+  HoldSummary s;
+  clock.start();
+  while (!g_stop.load(std::memory_order_relaxed) && (o.cycles == 0 || s.cycles < static_cast<std::uint64_t>(o.cycles))) {
+    const std::int64_t now = clock.wait();
+    drives.receive(t, now);
+    const bool ready = drives.ready();
+    if (ready && s.enabled_at < 0) s.enabled_at = static_cast<long>(s.cycles);
+    s.not_ready_after_enable += !ready && s.enabled_at >= 0;
+    std::size_t in_fault = 0;
+    for (std::size_t j = 0; j < drives.joint_count(); ++j)
+      in_fault += drives.master().joint(j).status == can::JointStatus::fault;
+    s.fault_cycles += in_fault > 0;
+    (void)drives.send(t, nullptr, now);
+    can::Event e;
+    while (drives.master().events().pop(e)) (void)queue.push({e, s.cycles});
+    const std::int64_t work = platform::PeriodicClock::now_ns() - now;
+    if (work > s.work_max_ns) s.work_max_ns = work;
+    ++s.cycles;
+  }
+  return s;
+}
+
+void report(const Options& o, const HoldSummary& s, const platform::ClockStatistics& c, const EventQueue& queue,
+            double period_s) {
+  std::cout << "ergolift-rt run --clock realtime: " << s.cycles << " cycles of " << period_s * 1e3 << " ms over "
+            << o.can << "; drives ";
+  if (s.enabled_at >= 0)
+    std::cout << "enabled at cycle " << s.enabled_at << " (" << s.not_ready_after_enable << " cycles not ready since)";
+  else
+    std::cout << "not all enabled";
+  std::cout << ", " << s.fault_cycles << " cycles with a drive in fault\n"
+            << "  overruns " << c.overruns << " (" << c.missed_deadlines << " deadlines missed); wake-up latency p50 "
+            << c.latency_quantile_us(0.5) << " us, p99 " << c.latency_quantile_us(0.99) << " us, max "
+            << static_cast<double>(c.latency_max_ns) / 1e3 << " us; longest cycle " << static_cast<double>(s.work_max_ns) / 1e3
+            << " us; " << queue.dropped() << " events dropped\n";
+}
+
+}  // namespace
+
+int run_realtime(const Options& o) {
+  if (o.references.empty()) {
+    std::cerr << "ergolift-rt run: --clock realtime needs --references FILE\n";
+    return 2;
+  }
+  auto computer = std::make_unique<Computer>();
+  platform::DrivesConfig drives;
+  double period_s = 0.0;
+  if (!configure(o, o.references, *computer, drives, &period_s)) return 1;
+  std::unique_ptr<platform::Transport> transport = open_transport(o, drives);
+  if (!transport) return 1;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+
+  auto queue = std::make_unique<EventQueue>();
+  std::atomic<bool> done{false};
+  std::thread logger(log_events, std::ref(*queue), std::cref(computer->drives()), std::cref(done));
+  // After the logger thread exists: the loop thread alone takes the FIFO priority and the CPU.
+  if (!acquire(o)) {
+    done.store(true, std::memory_order_release);
+    logger.join();
+    return 1;
+  }
+  platform::PeriodicClock clock(static_cast<std::int64_t>(period_s * 1e9 + 0.5));
+  const HoldSummary s = hold_drives(o, computer->drives(), *transport, clock, *queue);
+  done.store(true, std::memory_order_release);
+  logger.join();
+  report(o, s, clock.statistics(), *queue, period_s);
+  if (s.enabled_at < 0) {
+    std::cerr << "error: --can " << o.can << ": the drives did not all enable in " << s.cycles << " cycles\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace ergolift::rt
