@@ -105,7 +105,7 @@ int run_bench(int argc, char** argv) {
     const std::string source = o.parameters.empty() ? "(compiled-in parameters)" : o.parameters;
     const auto parameters = config::controller_parameters<S>(set, source, source + ": ");
     scene = std::make_unique<config::StandingScene<S>>(config::StandingScene<S>::make(
-        parameters, config::find_arm_joints<typename S::Robot>(), config::find_arm_joints<typename S::Human>(), 0.55));
+        parameters, config::find_arm_joints<S, typename S::Robot>(control::Agent::robot), config::find_arm_joints<S, typename S::Human>(control::Agent::human), 0.55));
     if (!o.references.empty()) {
       std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
       config::set_postures(scene->parameters, scenario::read_robot_postures(o.references, names), o.references);

@@ -167,8 +167,8 @@ TEST(SimAcceptance, TheUpAndDownMotionThroughTheCanStackMatchesTheDirectConnecti
 TEST(HumanPostures, HoldTheHandlesSquattingBalancedWithTheFeetKept) {
   using S = ergolift::gen::paper::Scenario;
   const auto scenario = ergolift::scenario::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml");
-  ergolift::test::expect_human_posture_at_handles<S>(scenario, ergolift::config::find_arm_joints<S::Robot>(),
-                                                     ergolift::config::find_arm_joints<S::Human>());
+  ergolift::test::expect_human_posture_at_handles<S>(scenario, ergolift::config::find_arm_joints<S, S::Robot>(ergolift::control::Agent::robot),
+                                                     ergolift::config::find_arm_joints<S, S::Human>(ergolift::control::Agent::human));
 }
 
 // The robot reaches the paper box at 0.35 m with its whole body, squatting (both knees bent
@@ -177,7 +177,7 @@ TEST(RobotPostures, ReachTheLowBoxSquattingBalancedWithTheFeetKept) {
   using S = ergolift::gen::paper::Scenario;
   const auto scenario = ergolift::scenario::load_scenario(std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml");
   const double knees = ergolift::test::expect_robot_posture_at_handles<S>(
-      scenario, ergolift::config::find_arm_joints<S::Robot>(), ergolift::config::find_arm_joints<S::Human>(), 0.60,
+      scenario, ergolift::config::find_arm_joints<S, S::Robot>(ergolift::control::Agent::robot), ergolift::config::find_arm_joints<S, S::Human>(ergolift::control::Agent::human), 0.60,
       0.35, 0.6);
   EXPECT_GT(knees, 2.0);
 }

@@ -32,7 +32,7 @@ ergolift::config::ArmJoints human_arms() {
 }
 
 SimReport report(const SimOptions& opt) {
-  const SimReport r = Loop::run(opt, nullptr, {}, ergolift::config::find_arm_joints<Loop::Robot>(), human_arms());
+  const SimReport r = Loop::run(opt, nullptr, {}, ergolift::config::find_arm_joints<ergolift::gen::control_reference::Scenario, Loop::Robot>(ergolift::control::Agent::robot), human_arms());
   std::printf("%s", ergolift::sim::report_summary(r).c_str());
   return r;
 }
@@ -62,14 +62,14 @@ SimReport run_standing(const std::string& motion) {
 TEST(SimReference, TheHumanHoldsTheHandlesSquattingBalancedWithTheFeetKept) {
   const auto scenario = ergolift::scenario::load_scenario(ERGOLIFT_CONTROL_REFERENCE_SCENARIO);
   ergolift::test::expect_human_posture_at_handles<ergolift::gen::control_reference::Scenario>(
-      scenario, ergolift::config::find_arm_joints<Loop::Robot>(), human_arms());
+      scenario, ergolift::config::find_arm_joints<ergolift::gen::control_reference::Scenario, Loop::Robot>(ergolift::control::Agent::robot), human_arms());
 }
 
 // iCub reaches the authors' box at 0.35 m with its whole body, knees bent, soles kept, balanced.
 TEST(SimReference, TheRobotReachesTheLowBoxWithItsKneesBent) {
   const auto scenario = ergolift::scenario::load_scenario(ERGOLIFT_CONTROL_REFERENCE_SCENARIO);
   const double knees = ergolift::test::expect_robot_posture_at_handles<ergolift::gen::control_reference::Scenario>(
-      scenario, ergolift::config::find_arm_joints<Loop::Robot>(), human_arms(), 0.55, 0.35, 0.6);
+      scenario, ergolift::config::find_arm_joints<ergolift::gen::control_reference::Scenario, Loop::Robot>(ergolift::control::Agent::robot), human_arms(), 0.55, 0.35, 0.6);
   EXPECT_GT(knees, 1.0);
   std::printf("knees bent %.2f rad in all\n", knees);
 }

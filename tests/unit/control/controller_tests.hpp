@@ -377,11 +377,11 @@ TYPED_TEST_P(ControllerTest, FailedQpHoldsTheLastTorquesForBoundedTicks) {
   EXPECT_EQ(out.failed_ticks, 0);
 }
 
-// The bench's scene finds the arm joints by name; they are the ones the tests name.
-TYPED_TEST_P(ControllerTest, FindsTheArmJointsByName) {
+// The bench's scene finds the arm joints on the kinematic tree; they are the ones the tests name.
+TYPED_TEST_P(ControllerTest, FindsTheArmJointsOnTheTree) {
   using S = typename TypeParam::S;
-  const auto robot = config::find_arm_joints<typename S::Robot>();
-  const auto human = config::find_arm_joints<typename S::Human>();
+  const auto robot = config::find_arm_joints<S, typename S::Robot>(control::Agent::robot);
+  const auto human = config::find_arm_joints<S, typename S::Human>(control::Agent::human);
   for (int side = 0; side < 2; ++side) {
     EXPECT_EQ(robot.shoulder[side], TypeParam::robot_arms().shoulder[side]);
     EXPECT_EQ(robot.elbow[side], TypeParam::robot_arms().elbow[side]);
@@ -390,7 +390,7 @@ TYPED_TEST_P(ControllerTest, FindsTheArmJointsByName) {
   }
 }
 
-REGISTER_TYPED_TEST_SUITE_P(ControllerTest, FindsTheArmJointsByName,
+REGISTER_TYPED_TEST_SUITE_P(ControllerTest, FindsTheArmJointsOnTheTree,
                             FailedQpHoldsTheLastTorquesForBoundedTicks,
                             HoldingStillBalancesEveryAgentInsideTheCones,
                             TorqueMinimisationBeatsFeasibleAlternatives,

@@ -30,21 +30,46 @@ struct ArmJoints {
   std::array<double, 2> forward_angle{};
 };
 
-// Finds them by name: the left and right joints whose names hold "shoulder" and "pitch"
-// (or "roty"), and "elbow" (preferring "roty" where an elbow has two joints).
-template <class Model>
-ArmJoints find_arm_joints() {
+// Finds them on the kinematic tree, not by name: the arm of a hand is the chain of joints
+// from its grasp frame up to where it meets the other hand's chain; shoulder flexion is the
+// first joint of that arm, from the trunk out, whose axis at the zero posture is lateral
+// (within 45 degrees of the base's y axis), and elbow flexion the next such joint. Side 0 is
+// the agent's first grasp contact in the scenario, side 1 its second.
+template <class S, class Model>
+ArmJoints find_arm_joints(control::Agent agent) {
+  std::array<int, 2> hand_body{-1, -1};
+  int hands = 0;
+  for (const auto& c : S::contacts)
+    if (c.agent == agent && c.kind == control::ContactKind::grasp && hands < 2)
+      hand_body[static_cast<std::size_t>(hands++)] = Model::frame_body[static_cast<std::size_t>(c.frame)];
+  auto on_chain = [](int body, int b) {  // b is body or one of its ancestors
+    for (; body > 0; body = Model::parent[static_cast<std::size_t>(body)])
+      if (body == b) return true;
+    return false;
+  };
+  // Each body's joint axis at the zero posture, in the base frame.
+  std::array<Eigen::Matrix3d, Model::n_bodies> R_0B;
+  std::array<Eigen::Vector3d, Model::n_bodies> axis_0;
+  R_0B[0].setIdentity();
+  axis_0[0].setZero();
+  for (int b = 1; b < Model::n_bodies; ++b) {
+    const auto ub = static_cast<std::size_t>(b);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_PB(Model::R_PB0[ub].data());
+    R_0B[ub] = R_0B[static_cast<std::size_t>(Model::parent[ub])] * R_PB;
+    axis_0[ub] = R_0B[ub] * Eigen::Map<const Eigen::Vector3d>(Model::joint_axis[ub].data());
+  }
   ArmJoints arms{};
-  auto has = [](std::string_view n, std::string_view w) { return n.find(w) != std::string_view::npos; };
-  for (int side = 0; side < 2; ++side) {
-    auto on_side = [&](std::string_view n) {
-      return side == 0 ? (n.rfind("l_", 0) == 0 || has(n, "Left")) : (n.rfind("r_", 0) == 0 || has(n, "Right"));
-    };
-    for (const auto n : Model::joint_names) {
-      if (!on_side(n)) continue;
-      if (arms.shoulder[side].empty() && has(n, "houlder") && (has(n, "pitch") || has(n, "roty")))
-        arms.shoulder[side] = n;
-      if (has(n, "lbow") && (arms.elbow[side].empty() || has(n, "roty"))) arms.elbow[side] = n;
+  for (int side = 0; side < hands; ++side) {
+    const int hand = hand_body[static_cast<std::size_t>(side)];
+    const int other = hand_body[static_cast<std::size_t>(1 - side)];
+    // The arm's bodies from the trunk out (topological order: parents before children).
+    for (int b = 1; b < Model::n_bodies; ++b) {
+      if (!on_chain(hand, b) || (other >= 0 && on_chain(other, b))) continue;
+      if (std::abs(axis_0[static_cast<std::size_t>(b)].y()) < std::sqrt(0.5)) continue;
+      const std::string_view joint = Model::joint_names[static_cast<std::size_t>(b - 1)];
+      auto& slot = arms.shoulder[static_cast<std::size_t>(side)].empty() ? arms.shoulder[static_cast<std::size_t>(side)]
+                                                                         : arms.elbow[static_cast<std::size_t>(side)];
+      if (slot.empty()) slot = joint;
     }
   }
   return arms;
@@ -229,8 +254,8 @@ struct StandingScene {
 
   static StandingScene make(const scenario::Scenario& scenario, double box_height = 0.55,
                            double robot_elbow_margin = 0.0) {
-    return make(scenario, find_arm_joints<Robot>(), find_arm_joints<Human>(), box_height,
-                robot_elbow_margin);
+    return make(scenario, find_arm_joints<S, Robot>(control::Agent::robot),
+                find_arm_joints<S, Human>(control::Agent::human), box_height, robot_elbow_margin);
   }
 
   // The person sways, the box moves with them a little and the robot's joints wobble: the

@@ -36,8 +36,8 @@ struct ClosedLoop {
   // robot_arms, human_arms: the arm joints the standing scenes move (config::StandingScene).
   static SimReport run(const SimOptions& opt, std::vector<SimSample>* log,
                        const std::function<void(double, double, const SimSample&)>& progress,
-                       const config::ArmJoints& robot_arms = config::find_arm_joints<Robot>(),
-                       const config::ArmJoints& human_arms = config::find_arm_joints<Human>()) {
+                       const config::ArmJoints& robot_arms = config::find_arm_joints<S, Robot>(control::Agent::robot),
+                       const config::ArmJoints& human_arms = config::find_arm_joints<S, Human>(control::Agent::human)) {
     const auto wall0 = std::chrono::steady_clock::now();
     const ClosedLoopSetup<S> setup(opt, robot_arms, human_arms);
     const std::vector<HumanPose> path = person_path(setup);
