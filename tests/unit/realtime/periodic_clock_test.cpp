@@ -32,10 +32,8 @@ TEST(PeriodicClock, DeadlinesAreWholePeriodsApartAndNeverEarly) {
   const auto& s = clock.statistics();
   EXPECT_EQ(s.cycles, 50u);
   EXPECT_GE(s.missed_deadlines, s.overruns);
-  std::uint64_t counted = s.latency_beyond;
-  for (auto n : s.latency_us) counted += n;
-  EXPECT_EQ(counted, 50u);
-  EXPECT_LE(s.latency_quantile_us(0.5), s.latency_quantile_us(0.99));
+  EXPECT_EQ(s.wake_up.count(), 50u);
+  EXPECT_LE(s.wake_up.quantile_us(0.5), s.wake_up.quantile_us(0.99));
 }
 
 TEST(PeriodicClock, AStallLongerThanThePeriodIsOneOverrunAndSkipsTheMissedDeadlines) {
@@ -61,15 +59,22 @@ TEST(PeriodicClock, WaitingAllocatesNothing) {
   EXPECT_EQ(counter.allocations(), 0);
 }
 
-TEST(ClockStatistics, QuantilesComeFromTheHistogram) {
-  ergolift::platform::ClockStatistics s;
-  s.cycles = 100;
-  s.latency_us[4] = 90;   // 90 wake-ups 4..5 µs late
-  s.latency_us[49] = 9;   // 9 at 49..50 µs
-  s.latency_beyond = 1;   // one beyond a millisecond
-  EXPECT_EQ(s.latency_quantile_us(0.5), 5.0);
-  EXPECT_EQ(s.latency_quantile_us(0.95), 50.0);
-  EXPECT_EQ(s.latency_quantile_us(1.0), ergolift::platform::ClockStatistics::kBuckets);
+TEST(LatencyHistogram, QuantilesComeFromTheBuckets) {
+  ergolift::platform::LatencyHistogram<> h;
+  EXPECT_EQ(h.quantile_us(0.5), 0.0);
+  for (int k = 0; k < 90; ++k) h.add(4'500);   // 4..5 µs
+  for (int k = 0; k < 9; ++k) h.add(49'100);   // 49..50 µs
+  h.add(2'000'000);                            // 2 ms: beyond the last bucket
+  h.add(-5);                                   // a clock step back counts as 0
+  EXPECT_EQ(h.count(), 101u);
+  EXPECT_EQ(h.beyond(), 1u);
+  EXPECT_EQ(h.max_ns(), 2'000'000);
+  EXPECT_EQ(h.quantile_us(0.5), 5.0);
+  EXPECT_EQ(h.quantile_us(0.95), 50.0);
+  EXPECT_EQ(h.quantile_us(1.0), 1000.0);
+  ergolift::platform::LatencyHistogram<100'000> ms;  // 0.1 ms buckets: ages of a 100 Hz stream
+  ms.add(7'250'000);
+  EXPECT_DOUBLE_EQ(ms.quantile_us(0.5), 7'300.0);
 }
 
 }  // namespace

@@ -15,18 +15,6 @@ timespec to_timespec(std::int64_t ns) noexcept {
 
 }  // namespace
 
-double ClockStatistics::latency_quantile_us(double q) const noexcept {
-  const std::uint64_t n = cycles;
-  if (n == 0) return 0.0;
-  const auto rank = static_cast<std::uint64_t>(q * static_cast<double>(n - 1)) + 1;
-  std::uint64_t seen = 0;
-  for (int b = 0; b < kBuckets; ++b) {
-    seen += latency_us[static_cast<std::size_t>(b)];
-    if (seen >= rank) return b + 1;
-  }
-  return kBuckets;
-}
-
 std::int64_t PeriodicClock::now_ns() noexcept {
   timespec t{};
   ::clock_gettime(CLOCK_MONOTONIC, &t);
@@ -49,15 +37,8 @@ std::int64_t PeriodicClock::wait() noexcept {
   while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &t, nullptr) == EINTR) {
   }
   const std::int64_t woke = now_ns();
-  const std::int64_t latency = woke > deadline_ns_ ? woke - deadline_ns_ : 0;
   ++stats_.cycles;
-  stats_.latency_sum_ns += static_cast<std::uint64_t>(latency);
-  if (latency > stats_.latency_max_ns) stats_.latency_max_ns = latency;
-  const std::int64_t bucket = latency / 1000;
-  if (bucket < ClockStatistics::kBuckets)
-    ++stats_.latency_us[static_cast<std::size_t>(bucket)];
-  else
-    ++stats_.latency_beyond;
+  stats_.wake_up.add(woke - deadline_ns_);
   const std::int64_t deadline = deadline_ns_;
   deadline_ns_ += period_ns_;
   return deadline;

@@ -5,24 +5,17 @@
 // after its deadline the thread ran) and the overruns (a cycle whose work ended past the
 // next deadline; the deadlines it missed are skipped, never run in a burst).
 // After start(), wait() neither allocates, locks, nor does I/O other than the sleep.
-#include <array>
 #include <cstdint>
+
+#include "ergolift/platform/latency_histogram.hpp"
 
 namespace ergolift::platform {
 
 struct ClockStatistics {
-  static constexpr int kBuckets = 1000;  // wake-up latency histogram: 1 µs buckets, 0..999 µs
   std::uint64_t cycles = 0;
-  std::uint64_t overruns = 0;         // cycles whose work ended after the next deadline
+  std::uint64_t overruns = 0;          // cycles whose work ended after the next deadline
   std::uint64_t missed_deadlines = 0;  // the deadlines skipped by those overruns
-  std::int64_t latency_max_ns = 0;
-  std::uint64_t latency_sum_ns = 0;
-  std::uint64_t latency_beyond = 0;    // wake-ups later than the histogram's last bucket
-  std::array<std::uint32_t, kBuckets> latency_us{};
-
-  // The latency below which a fraction q of the wake-ups fell (µs; the bucket's upper edge,
-  // kBuckets when q falls among the wake-ups beyond it).
-  [[nodiscard]] double latency_quantile_us(double q) const noexcept;
+  LatencyHistogram<> wake_up;            // how late after its deadline each wake-up came
 };
 
 class PeriodicClock {
