@@ -32,6 +32,10 @@ namespace {
 
 using namespace ergolift;
 using namespace std::chrono_literals;
+
+// This process's participants (the readers here, and the stream it spawns, which inherits
+// the variable) on loopback, as every host program of the project.
+const std::string kDdsConfig = msg::use_default_dds_config();
 using platform::dds::HumanStateBox;
 using platform::dds::HumanStateMonitor;
 using platform::dds::HumanStateReader;

@@ -7,7 +7,6 @@
 
 #include <dds/dds.h>
 
-#include "ergolift/msg/dds_config.hpp"
 #include "ergolift/msg/human_state_dds.hpp"
 
 namespace ergolift::platform::dds {
@@ -28,7 +27,6 @@ std::int64_t realtime_ns() noexcept {
 
 HumanStateReader::HumanStateReader(HumanStateBox& box, ReaderOptions options)
     : box_(box), options_(std::move(options)) {
-  msg::use_default_dds_config();
   participant_ = check(dds_create_participant(DDS_DOMAIN_DEFAULT, nullptr, nullptr), "dds_create_participant");
   dds_qos_t* qos = msg::make_stream_qos(options_.deadline_s, options_.history_depth);
   const dds_entity_t topic = check(

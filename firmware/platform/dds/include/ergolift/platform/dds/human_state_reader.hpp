@@ -51,6 +51,10 @@ struct ReaderOptions {
   std::function<void(const HumanStateSample&)> on_sample;
 };
 
+// The reader takes its Cyclone configuration from CYCLONEDDS_URI as every Cyclone program
+// does (unset: Cyclone's defaults); it sets none itself, so that the robot program holds no
+// path of the source tree. Host programs and tests call msg::use_default_dds_config() first
+// for the project's loopback configuration.
 class HumanStateReader {
  public:
   // Creates the participant, topic and reader, and starts the thread; throws
