@@ -15,7 +15,7 @@ find_package(Threads REQUIRED)
 add_executable(ergolift-rt main.cpp bench.cpp run.cpp run_realtime.cpp)
 target_link_libraries(ergolift-rt PRIVATE ergolift_config ergolift_controller_${ERGOLIFT_RT_SCENARIO}
                       ergolift_drives_${ERGOLIFT_RT_SCENARIO} ergolift_heap_counter ergolift_rt
-                      ergolift_platform_realtime Threads::Threads)
+                      ergolift_platform_realtime ergolift_platform_dds Threads::Threads)
 target_compile_definitions(ergolift-rt PRIVATE
   ERGOLIFT_RT_CONTROLLER_HEADER="ergolift/gen/${ERGOLIFT_RT_SCENARIO}/controller.hpp"
   ERGOLIFT_RT_DRIVES_HEADER="ergolift/gen/${ERGOLIFT_RT_SCENARIO}/drives.hpp"

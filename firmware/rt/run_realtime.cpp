@@ -5,7 +5,13 @@
 // enables every drive and holds it at zero torque (the robot on its gantry); the cycle
 // does no I/O but the transport's: the master's events leave it through a bounded
 // lock-free queue to a logger thread that prints them, and a full queue drops and counts.
+// With --human dds the person's state arrives from `ergolift stream` over Cyclone DDS on the
+// reader's own thread (HumanStateReader: checked for NaN and range there), and each cycle
+// takes the newest sample through the seqlock hand-off (HumanStateMonitor), with its age
+// and sequence.
 #include <atomic>
+#include <ctime>
+#include <optional>
 #include <chrono>
 #include <csignal>
 #include <iostream>
@@ -18,6 +24,8 @@
 #include ERGOLIFT_RT_DRIVES_HEADER
 #include "run_setup.hpp"
 #include "ergolift/handoff/spsc_queue.hpp"
+#include "ergolift/platform/dds/human_state_reader.hpp"
+#include "ergolift/platform/latency_histogram.hpp"
 #include "ergolift/platform/periodic_clock.hpp"
 #include "ergolift/platform/realtime_setup.hpp"
 #include "ergolift/platform/socketcan_channels.hpp"
@@ -91,6 +99,52 @@ bool acquire(const Options& o) {
   return grant.ok;
 }
 
+// What the cycles saw of the person's state: every cycle polls the hand-off once.
+class HumanWatch {
+ public:
+  HumanWatch(const platform::dds::HumanStateBox& box, double max_age_s)
+      : monitor_(box, static_cast<std::int64_t>(max_age_s * 1e9)), max_age_s_(max_age_s) {}
+
+  void poll() noexcept {
+    timespec t{};
+    ::clock_gettime(CLOCK_REALTIME, &t);  // the publisher stamps CLOCK_REALTIME
+    const auto& v = monitor_.poll(static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec);
+    using platform::dds::HumanStateStatus;
+    if (v.status == HumanStateStatus::none) {
+      ++cycles_without_;
+      return;
+    }
+    if (v.is_new) {
+      ++samples_;
+      wrong_joints_ += v.state.n_joints != static_cast<std::uint32_t>(S::Human::n_joints);
+      arrival_age_.add(v.age_ns);
+    }
+    stale_cycles_ += v.status == HumanStateStatus::stale;
+  }
+
+  void report(std::ostream& out, const platform::dds::HumanStateReader& reader) const {
+    const auto& v = monitor_.view();
+    const auto r = reader.statistics();
+    std::uint64_t rejected = 0;
+    for (auto n : r.rejected) rejected += n;
+    out << "  person's state over DDS: " << samples_ << " samples in the cycles (" << r.received << " received, "
+        << rejected << " rejected by the reader's checks, " << wrong_joints_ << " with a joint count other than "
+        << S::Human::n_joints << "); age on reaching a cycle p50 " << arrival_age_.quantile_us(0.5) / 1e3
+        << " ms, p99 " << arrival_age_.quantile_us(0.99) / 1e3 << " ms, max "
+        << static_cast<double>(arrival_age_.max_ns()) / 1e6 << " ms; "
+        << stale_cycles_ << " cycles on a state older than " << max_age_s_ * 1e3 << " ms, " << cycles_without_
+        << " before the first; " << v.missed_total << " sequence numbers skipped, " << v.restarts
+        << " publisher restarts\n";
+  }
+
+ private:
+  platform::dds::HumanStateMonitor monitor_;
+  double max_age_s_;
+  std::uint64_t samples_ = 0, wrong_joints_ = 0, stale_cycles_ = 0, cycles_without_ = 0;
+  // Publisher to the first cycle that sees the sample: 10 µs buckets, to 10 ms.
+  platform::LatencyHistogram<10'000> arrival_age_;
+};
+
 struct HoldSummary {
   std::uint64_t cycles = 0;
   long enabled_at = -1;        // the first cycle with every drive enabled and fresh
@@ -102,11 +156,12 @@ struct HoldSummary {
 // The loop: on each deadline the drives' answers in, the master updated, zero torques and
 // SYNC out. Allocation-free after the first cycle.
 HoldSummary hold_drives(const Options& o, DriveBus& drives, platform::Transport& t, platform::PeriodicClock& clock,
-                        EventQueue& queue) {
+                        EventQueue& queue, HumanWatch* human) {
   HoldSummary s;
   clock.start();
   while (!g_stop.load(std::memory_order_relaxed) && (o.cycles == 0 || s.cycles < static_cast<std::uint64_t>(o.cycles))) {
     const std::int64_t now = clock.wait();
+    if (human != nullptr) human->poll();
     drives.receive(t, now);
     const bool ready = drives.ready();
     if (ready && s.enabled_at < 0) s.enabled_at = static_cast<long>(s.cycles);
@@ -135,8 +190,8 @@ void report(const Options& o, const HoldSummary& s, const platform::ClockStatist
     std::cout << "not all enabled";
   std::cout << ", " << s.fault_cycles << " cycles with a drive in fault\n"
             << "  overruns " << c.overruns << " (" << c.missed_deadlines << " deadlines missed); wake-up latency p50 "
-            << c.latency_quantile_us(0.5) << " us, p99 " << c.latency_quantile_us(0.99) << " us, max "
-            << static_cast<double>(c.latency_max_ns) / 1e3 << " us; longest cycle " << static_cast<double>(s.work_max_ns) / 1e3
+            << c.wake_up.quantile_us(0.5) << " us, p99 " << c.wake_up.quantile_us(0.99) << " us, max "
+            << static_cast<double>(c.wake_up.max_ns()) / 1e3 << " us; longest cycle " << static_cast<double>(s.work_max_ns) / 1e3
             << " us; " << queue.dropped() << " events dropped\n";
 }
 
@@ -149,10 +204,24 @@ int run_realtime(const Options& o) {
   }
   auto computer = std::make_unique<Computer>();
   platform::DrivesConfig drives;
-  double period_s = 0.0;
-  if (!configure(o, o.references, *computer, drives, &period_s)) return 1;
+  LoopSettings loop;
+  if (!configure(o, o.references, *computer, drives, &loop)) return 1;
+  const double period_s = loop.period_s;
   std::unique_ptr<platform::Transport> transport = open_transport(o, drives);
   if (!transport) return 1;
+  // The person's state: the reader's thread exists before the loop takes its priority.
+  auto box = std::make_unique<platform::dds::HumanStateBox>();
+  std::unique_ptr<platform::dds::HumanStateReader> reader;
+  std::optional<HumanWatch> human;
+  if (o.human == "dds") {
+    try {
+      reader = std::make_unique<platform::dds::HumanStateReader>(*box);
+    } catch (const std::exception& e) {
+      std::cerr << "error: --human dds: " << e.what() << "\n";
+      return 1;
+    }
+    human.emplace(*box, loop.human_state_max_age_s);
+  }
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
 
@@ -166,10 +235,11 @@ int run_realtime(const Options& o) {
     return 1;
   }
   platform::PeriodicClock clock(static_cast<std::int64_t>(period_s * 1e9 + 0.5));
-  const HoldSummary s = hold_drives(o, computer->drives(), *transport, clock, *queue);
+  const HoldSummary s = hold_drives(o, computer->drives(), *transport, clock, *queue, human ? &*human : nullptr);
   done.store(true, std::memory_order_release);
   logger.join();
   report(o, s, clock.statistics(), *queue, period_s);
+  if (human) human->report(std::cout, *reader);
   if (s.enabled_at < 0) {
     std::cerr << "error: --can " << o.can << ": the drives did not all enable in " << s.cycles << " cycles\n";
     return 1;

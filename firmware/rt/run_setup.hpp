@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ergolift/config/controller_config.hpp"
+#include "ergolift/input_error.hpp"
 #include "ergolift/platform/drives_table.hpp"
 #include "ergolift/rt/robot_computer.hpp"
 #include "ergolift/scenario/references.hpp"
@@ -33,6 +34,13 @@ struct Options {
   int priority = 80;  // SCHED_FIFO; 0: the default scheduler
   int cpu = -1;       // -1: the affinity the process has
   int cycles = 0;     // 0: until SIGINT or SIGTERM
+  std::string human = "none";  // none | dds: the person's state from ergolift stream over DDS
+};
+
+// What the loop itself takes of the parameters (the controller takes the rest).
+struct LoopSettings {
+  double period_s = 0.0;
+  double human_state_max_age_s = 0.0;
 };
 
 inline constexpr const char* kRunUsage =
@@ -41,11 +49,13 @@ inline constexpr const char* kRunUsage =
     "       ergolift-rt run --can replay:DIR [--parameters FILE] [--record FILE] [--torque-tolerance N]\n"
     "       ergolift-rt run --clock realtime --can socketcan[:IFACE,...|:BUS=IFACE,...]|udp:LOCAL:PEER\n"
     "                       --references FILE [--parameters FILE] [--cycles N] [--priority P] [--cpu C]\n"
-    "                       [--require-rt]\n"
+    "                       [--require-rt] [--human none|dds]\n"
     "--clock lockstep (the default) follows the simulator's clock or a trace's; --clock realtime runs\n"
     "on the robot computer's own clock at the scenario's period (SCHED_FIFO priority P, memory\n"
     "locked, pinned to CPU C; --require-rt makes each one refused an error) and holds the drives\n"
-    "enabled at zero torque (bring-up: the robot on its gantry), reporting overruns and wake-up latency.\n";
+    "enabled at zero torque (bring-up: the robot on its gantry), reporting overruns and wake-up latency;\n"
+    "--human dds takes the person's state from `ergolift stream` over DDS (CYCLONEDDS_URI) into each cycle\n"
+    "and reports its age, sequence gaps and the cycles on a state older than human_state_max_age.\n";
 
 inline bool parse_int(const char* text, int& v, int min, int max = 1000000000) {
   if (text == nullptr) return false;
@@ -80,6 +90,7 @@ inline bool parse_run_options(int argc, char** argv, Options& o) {
     else if (a == "--cpu") ok = parse_int(v, o.cpu, 0, 4095) && ++i;
     else if (a == "--cycles") ok = parse_int(v, o.cycles, 1) && ++i;
     else if (a == "--require-rt") o.require_rt = true;
+    else if (a == "--human") ok = text(o.human) && (o.human == "none" || o.human == "dds");
     else {
       std::cerr << "ergolift-rt run: unknown option '" << a << "'\n" << kRunUsage;
       return false;
@@ -99,7 +110,7 @@ inline bool parse_run_options(int argc, char** argv, Options& o) {
 // The compiled-in drives and controller parameters (over which the parameters file, if
 // any), with the given reference postures. False after one line on stderr.
 inline bool configure(const Options& o, const std::string& references, Computer& computer,
-                      platform::DrivesConfig& drives, double* period_s = nullptr) {
+                      platform::DrivesConfig& drives, LoopSettings* loop = nullptr) {
   try {
     const scenario::ParameterSet set =
         o.parameters.empty() ? config::generated_parameters<S>()
@@ -108,7 +119,13 @@ inline bool configure(const Options& o, const std::string& references, Computer&
     auto parameters = config::controller_parameters<S>(set, source, source + ": ");
     std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
     config::set_postures(parameters, scenario::read_robot_postures(references, names), references);
-    if (period_s != nullptr) *period_s = parameters.period;
+    if (loop != nullptr) {
+      loop->period_s = parameters.period;
+      loop->human_state_max_age_s = set.at("human_state_max_age").at(0);
+      if (!(loop->human_state_max_age_s > 0.0))
+        throw InputError(source + ": human_state_max_age: must be positive, got " +
+                         std::to_string(loop->human_state_max_age_s));
+    }
     drives = platform::drives_config(ERGOLIFT_RT_DRIVES_TYPE::table);
     std::string error;
     if (!computer.configure(drives, parameters, error)) {

@@ -1,16 +1,27 @@
 # Hardware-in-loop: the robot computer's loop (ergolift-rt) replayed on CAN traces recorded
 # from simulated lifts (traces/, README.md), the cycle messages between the simulator and
 # the robot computer, and the whole lift across processes over the UDP tunnel.
-add_executable(hil_test hil_replay_test.cpp cycle_messages_test.cpp robot_computer_test.cpp
-                        realtime_hold_test.cpp)
+add_executable(hil_test hil_replay_test.cpp cycle_messages_test.cpp robot_computer_test.cpp)
 target_link_libraries(hil_test PRIVATE ergolift_rt ergolift_controller_paper ergolift_config
-                      ergolift_codegen_lib ergolift_sim_drives ergolift_platform_realtime
-                      ergolift_test_heap_counter GTest::gtest_main)
+                      ergolift_codegen_lib ergolift_test_heap_counter GTest::gtest_main)
 target_compile_definitions(hil_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
   ERGOLIFT_RT_BIN="$<TARGET_FILE:ergolift-rt>"
   ERGOLIFT_HIL_TRACES="${CMAKE_CURRENT_SOURCE_DIR}/traces")
 add_dependencies(hil_test ergolift-rt)
 gtest_discover_tests(hil_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# ergolift-rt on its own clock against the simulated drives over the tunnel, and with the
+# person's state from ergolift stream over DDS. Serial: the DDS tests share the loopback
+# domain, and a clock measured on a busy machine says little.
+add_executable(hil_realtime_test realtime_hold_test.cpp)
+target_link_libraries(hil_realtime_test PRIVATE ergolift_sim_drives ergolift_platform_realtime
+                      ergolift_platform_dds ergolift_gen_paper GTest::gtest_main)
+target_compile_definitions(hil_realtime_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
+  ERGOLIFT_RT_BIN="$<TARGET_FILE:ergolift-rt>"
+  ERGOLIFT_STREAM_BIN="$<TARGET_FILE:ergolift-stream>"
+  ERGOLIFT_HIL_TRACES="${CMAKE_CURRENT_SOURCE_DIR}/traces")
+add_dependencies(hil_realtime_test ergolift-rt ergolift-stream)
+gtest_discover_tests(hil_realtime_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 
 add_executable(hil_cross_process_test cross_process_test.cpp)
 target_link_libraries(hil_cross_process_test PRIVATE ergolift_sim_loop GTest::gtest_main)

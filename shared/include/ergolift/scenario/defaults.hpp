@@ -64,6 +64,9 @@ inline constexpr std::array<double, 2> reference_heights{0.35, 0.75};
 // Planner: weights of each agent's static joint torques (paper, Sec. IV-A).
 inline constexpr std::array<double, 1> planner_torque_weight_robot{1};
 inline constexpr std::array<double, 1> planner_torque_weight_human{10};
+// The oldest person's state (publisher to tick, s) a robot-computer cycle counts as fresh:
+// five periods of ergolift stream's 100 Hz; older samples are counted as stale ticks.
+inline constexpr std::array<double, 1> human_state_max_age{0.05};
 
 // The parameters as a table, in the order models/scenarios/README.md lists them. A
 // parameter with `any_size` takes a list of any length (the reference heights); every other
@@ -81,7 +84,7 @@ constexpr Parameter parameter(std::string_view name, const std::array<double, N>
   return {name, values.data(), static_cast<int>(N), any_size};
 }
 
-inline constexpr std::array<Parameter, 17> parameters{{
+inline constexpr std::array<Parameter, 18> parameters{{
     parameter("control_period", control_period),
     parameter("robot_momentum_gain", robot_momentum_gain),
     parameter("object_pose_kp", object_pose_kp),
@@ -99,6 +102,7 @@ inline constexpr std::array<Parameter, 17> parameters{{
     parameter("reference_heights", reference_heights, true),
     parameter("planner_torque_weight_robot", planner_torque_weight_robot),
     parameter("planner_torque_weight_human", planner_torque_weight_human),
+    parameter("human_state_max_age", human_state_max_age),
 }};
 
 }  // namespace ergolift::scenario::defaults
