@@ -29,12 +29,14 @@ using ergolift::sim::SimOptions;
 using ergolift::sim::SimReport;
 using ergolift::test::expect_paper_figures;
 
-SimReport run(const std::string& motion, double duration = -1.0, const std::string& drives = "none") {
+SimReport run(const std::string& motion, double duration = -1.0, const std::string& drives = "none",
+              const std::string& base = "truth") {
   SimOptions opt;
   opt.scenario = std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml";
   opt.motion = motion;
   opt.duration = duration;
   opt.drives = drives;
+  opt.base = base;
   const SimReport r = ergolift::sim::run_paper_simulation(opt);
   std::printf("%s", ergolift::sim::report_json(r).c_str());
   return r;
@@ -140,6 +142,23 @@ TEST(SimPlots, TheHoldIsPlottedAndErrorsLeaveNoPlot) {
 TEST(SimAcceptance, LiftMeetsThePaperFigures) { expect_paper_figures(run("lift")); }
 
 TEST(SimAcceptance, UpAndDownMeetsThePaperFigures) { expect_paper_figures(run("updown")); }
+
+// The robot's own base estimate (an ideal IMU and the stance foot's kinematics) in the loop
+// instead of the world's base: both motions still meet the paper's figures, and the estimate
+// stays within 2 cm and 1 cm/s of the world's (measured: 4.1 mm over the lift, 12.4 mm over
+// the up-and-down motion, whose soft contacts let the anchored sole point creep).
+TEST(SimAcceptance, BothMotionsMeetThePaperFiguresOnTheRobotsOwnBaseEstimate) {
+  for (const char* motion : {"lift", "updown"}) {
+    const SimReport truth = run(motion);
+    const SimReport r = run(motion, -1.0, "none", "estimate");
+    expect_paper_figures(r);
+    EXPECT_EQ(r.base, "estimate");
+    EXPECT_GT(r.base_position_error_max, 0.0) << motion;  // the estimate is the robot's own
+    EXPECT_LT(r.base_position_error_max, 0.02) << motion;
+    EXPECT_LT(r.base_velocity_error_max, 0.01) << motion;
+    expect_same_measures(r, truth, 0.01, 0.05, 3.5);
+  }
+}
 
 // The whole lift through the CAN stack gives the direct connection's measures within
 // tolerance (the drives quantise the torques to a thousandth of their rating).

@@ -44,6 +44,7 @@ constexpr const char* kUsage =
     "                    [--robot-elbow-margin RAD] [--reference-postures N]\n"
     "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
     "                    [--drives none|memory|udp:LOCAL:PEER [--sensors udp:LOCAL:PEER]]\n"
+    "                    [--base truth|estimate]\n"
     "                    [--record-trace DIR] [--log-every N] [--no-plots]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
     "  kinematically driven person; writes DIR/log.csv, DIR/log.mcap (ROS 2 messages),\n"
@@ -157,6 +158,10 @@ bool read_run_option(Arguments& args, SimOptions& opt) {
     opt.drives = args.value();
     if (opt.drives != "none" && opt.drives != "memory" && opt.drives.rfind("udp:", 0) != 0)
       throw ergolift::InputError("--drives: '" + opt.drives + "' is none, memory or udp:LOCAL:PEER");
+  } else if (a == "--base") {
+    opt.base = args.value();
+    if (opt.base != "truth" && opt.base != "estimate")
+      throw ergolift::InputError("--base: '" + opt.base + "' is truth or estimate");
   } else if (a == "--sensors") {
     opt.sensors = args.value();
   } else if (a == "--record-trace") {
@@ -261,7 +266,12 @@ std::string report_json(const SimReport& r) {
     << "  \"scene\": {\"robot_hand_height\": [" << num(r.robot_hand_height[0]) << ", "
     << num(r.robot_hand_height[1]) << "], \"human_hand_height\": [" << num(r.human_hand_height[0])
     << ", " << num(r.human_hand_height[1]) << "]},\n"
-    << "  \"advancement_gain\": " << num(r.advancement_gain) << ",\n"
+    << "  \"advancement_gain\": " << num(r.advancement_gain) << ",\n";
+  if (r.base == "estimate")
+    o << "  \"base_estimate\": {\"position_error_max\": " << num(r.base_position_error_max)
+      << ", \"velocity_error_max\": " << num(r.base_velocity_error_max)
+      << ", \"stance_switches\": " << r.base_stance_switches << "},\n";
+  o
     << "  \"wall_time\": " << num(r.wall_time) << ",\n"
     << "  \"summary\": " << quoted(report_summary(r)) << "\n}\n";
   return o.str();
@@ -305,6 +315,9 @@ std::string report_summary(const SimReport& r) {
       r.human_torque_reduction >= 0.0 ? "less" : "MORE");
   add("  controller compute per tick p50 %.3f ms, p99 %.3f ms; %d failed QP ticks\n", r.tick_ms_p50,
       r.tick_ms_p99, r.qp_failed_ticks);
+  if (r.base == "estimate")
+    add("  robot base estimated from the IMU and the stance foot: error max %.2f mm, %.2f mm/s; %ld stance switches\n",
+        1e3 * r.base_position_error_max, 1e3 * r.base_velocity_error_max, r.base_stance_switches);
   return t;
 }
 

@@ -81,7 +81,9 @@ struct ClosedLoop {
       if (measured.failed(stepper.world(), *out, smp)) break;
     }
     stepper.finish(measured.report().ticks);
-    return measured.finish(wall0);
+    SimReport report = measured.finish(wall0);
+    sensors.fill(report);
+    return report;
   }
 };
 

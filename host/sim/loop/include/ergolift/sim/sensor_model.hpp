@@ -4,11 +4,17 @@
 // poses and velocities) and from the person's driver (person_driver.hpp: their state, the
 // wrenches their force shoes measure, their momentum rate). Only the shoes are noisy: white
 // Gaussian noise of SimOptions' standard deviations, from one seeded generator, so that a
-// run is repeatable.
+// run is repeatable. With SimOptions::base "estimate" the robot's base position and linear
+// velocity are the robot's own estimate (estimation::BaseEstimator: an ideal IMU, the joint
+// encoders and the feet's measured normal forces), started from the world's at the first
+// tick, and its error against the world's is measured.
+#include <algorithm>
+#include <array>
 #include <random>
 
 #include <Eigen/Core>
 
+#include "ergolift/estimation/base_estimator.hpp"
 #include "ergolift/sim/person_driver.hpp"
 #include "ergolift/sim/simulation.hpp"
 #include "ergolift/sim/world.hpp"
@@ -19,7 +25,8 @@ template <class S>
 class SensorModel {
  public:
   explicit SensorModel(const SimOptions& opt)
-      : rng_(opt.seed), shoe_force_noise_(opt.shoe_force_noise), shoe_moment_noise_(opt.shoe_moment_noise) {}
+      : rng_(opt.seed), shoe_force_noise_(opt.shoe_force_noise), shoe_moment_noise_(opt.shoe_moment_noise),
+        estimate_base_(opt.base == "estimate") {}
 
   void read(const World& world, const typename PersonDriver<S>::Tick& person, double t,
             control::ControllerInputs<S>& in) {
@@ -32,6 +39,7 @@ class SensorModel {
     in.q_robot.R_IB = R;
     in.q_robot.s = s;
     in.nu_robot = nu;
+    if (estimate_base_) estimate_base(world, in);
     world.object_state(p, R, nu);
     in.q_object.p_IB = p;
     in.q_object.R_IB = R;
@@ -46,10 +54,46 @@ class SensorModel {
     in.human_momentum_rate = person.momentum_rate;
   }
 
+  // The base estimate's figures, into the report.
+  void fill(SimReport& r) const {
+    r.base = estimate_base_ ? "estimate" : "truth";
+    r.base_position_error_max = position_error_max_;
+    r.base_velocity_error_max = velocity_error_max_;
+    r.base_stance_switches = estimator_.switches();
+  }
+
  private:
+  // in.q_robot and in.nu_robot hold the world's state; the base's position and linear
+  // velocity become the estimate's (the IMU gives the orientation and angular velocity).
+  void estimate_base(const World& world, control::ControllerInputs<S>& in) {
+    using Robot = typename S::Robot;
+    if (!base_started_) {
+      estimator_.reset(in.q_robot);
+      base_started_ = true;
+    }
+    // Each robot foot's measured normal force, in the order of the robot's foot contacts.
+    std::array<double, 2> fz{0.0, 0.0};
+    for (const auto& f : world.robot_feet()) {
+      int rank = 0;
+      for (int i = 0; i < f.contact_index; ++i)
+        rank += S::contacts[i].agent == control::Agent::robot && S::contacts[i].kind == control::ContactKind::foot;
+      if (rank < 2) fz[static_cast<std::size_t>(rank)] = f.normal_force;
+    }
+    const Eigen::Vector3d omega_B = in.q_robot.R_IB.transpose() * in.nu_robot.template segment<3>(3);
+    estimator_.update(in.q_robot.R_IB, omega_B, in.q_robot.s, in.nu_robot.template tail<Robot::n_joints>(), fz);
+    position_error_max_ = std::max(position_error_max_, (estimator_.configuration().p_IB - in.q_robot.p_IB).norm());
+    velocity_error_max_ = std::max(
+        velocity_error_max_, (estimator_.velocity().template head<3>() - in.nu_robot.template head<3>()).norm());
+    in.q_robot.p_IB = estimator_.configuration().p_IB;
+    in.nu_robot.template head<3>() = estimator_.velocity().template head<3>();
+  }
+
   std::mt19937 rng_;
   std::normal_distribution<double> gauss_{0.0, 1.0};
   double shoe_force_noise_, shoe_moment_noise_;
+  bool estimate_base_ = false, base_started_ = false;
+  estimation::BaseEstimator<S> estimator_;
+  double position_error_max_ = 0.0, velocity_error_max_ = 0.0;
 };
 
 }  // namespace ergolift::sim

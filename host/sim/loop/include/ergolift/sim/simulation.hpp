@@ -93,6 +93,10 @@ struct SimOptions {
   // UDP tunnel and the other sensors over `sensors` (robot_computer_link.hpp).
   std::string drives = "none";
   std::string sensors;              // udp:LOCAL:PEER, with drives udp
+  // The robot's floating base the controller sees: "truth" (the world's) or "estimate"
+  // (estimation::BaseEstimator on an ideal IMU, the joints and the feet's measured normal
+  // forces, as the robot computer would estimate it; sensor_model.hpp).
+  std::string base = "truth";
   int robot_computer_timeout_ms = 10000;  // udp: longest wait for the robot computer's answer
   int robot_computer_startup_ms = 60000;  // udp: longest wait for it to start answering
   // With drives memory: record a hardware-in-loop trace (firmware/rt trace.hpp) here.
@@ -174,6 +178,11 @@ struct SimReport {
   // reference postures and the person's low and high postures.
   double robot_hand_height[2]{}, human_hand_height[2]{};
   double advancement_gain = 0.0;    // the value used
+  // With SimOptions::base "estimate": the estimate against the world's base, over the run.
+  std::string base = "truth";
+  double base_position_error_max = 0.0;   // m
+  double base_velocity_error_max = 0.0;   // m/s
+  long base_stance_switches = 0;
 };
 
 // Runs the paper scenario. Throws ergolift::InputError / std::runtime_error on bad input.
