@@ -67,6 +67,11 @@ inline constexpr std::array<double, 1> planner_torque_weight_human{10};
 // The oldest person's state (publisher to tick, s) a robot-computer cycle counts as fresh:
 // five periods of ergolift stream's 100 Hz; older samples are counted as stale ticks.
 inline constexpr std::array<double, 1> human_state_max_age{0.05};
+// The robot's hands' weight in the box's estimate from the hands that hold it, against the
+// person's (estimation/object_estimator.hpp). The paper estimated the box from the person's
+// kinematics alone (0) and names that as the cause of its worst axis, yaw; the robot's
+// encoders are local and fresh, so both count equally by default.
+inline constexpr std::array<double, 1> object_estimate_robot_weight{0.5};
 
 // The parameters as a table, in the order models/scenarios/README.md lists them. A
 // parameter with `any_size` takes a list of any length (the reference heights); every other
@@ -84,7 +89,7 @@ constexpr Parameter parameter(std::string_view name, const std::array<double, N>
   return {name, values.data(), static_cast<int>(N), any_size};
 }
 
-inline constexpr std::array<Parameter, 18> parameters{{
+inline constexpr std::array<Parameter, 19> parameters{{
     parameter("control_period", control_period),
     parameter("robot_momentum_gain", robot_momentum_gain),
     parameter("object_pose_kp", object_pose_kp),
@@ -103,6 +108,7 @@ inline constexpr std::array<Parameter, 18> parameters{{
     parameter("planner_torque_weight_robot", planner_torque_weight_robot),
     parameter("planner_torque_weight_human", planner_torque_weight_human),
     parameter("human_state_max_age", human_state_max_age),
+    parameter("object_estimate_robot_weight", object_estimate_robot_weight),
 }};
 
 }  // namespace ergolift::scenario::defaults
