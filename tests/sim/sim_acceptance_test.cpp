@@ -30,13 +30,14 @@ using ergolift::sim::SimReport;
 using ergolift::test::expect_paper_figures;
 
 SimReport run(const std::string& motion, double duration = -1.0, const std::string& drives = "none",
-              const std::string& base = "truth") {
+              const std::string& base = "truth", const std::string& box = "truth") {
   SimOptions opt;
   opt.scenario = std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml";
   opt.motion = motion;
   opt.duration = duration;
   opt.drives = drives;
   opt.base = base;
+  opt.box = box;
   const SimReport r = ergolift::sim::run_paper_simulation(opt);
   std::printf("%s", ergolift::sim::report_json(r).c_str());
   return r;
@@ -157,6 +158,29 @@ TEST(SimAcceptance, BothMotionsMeetThePaperFiguresOnTheRobotsOwnBaseEstimate) {
     EXPECT_LT(r.base_position_error_max, 0.02) << motion;
     EXPECT_LT(r.base_velocity_error_max, 0.01) << motion;
     expect_same_measures(r, truth, 0.01, 0.05, 3.5);
+  }
+}
+
+// And on the robot's estimates of both its base and the box (the box from the positions of
+// the four hands that hold it, half the weight the robot's): both motions meet the paper's
+// figures, the box's estimate within 1 cm and 0.05 rad of the world's (measured: 2.7 mm and
+// 0.020 rad over the lift, the person's soft grips letting the hands' points move on the
+// handles; 5.9 mm and 0.021 rad over the up-and-down motion, where the base estimate's 11.6
+// mm creep moves the robot's hand points), and the box tracking error stays that of the
+// truth's within 1 cm.
+TEST(SimAcceptance, BothMotionsMeetThePaperFiguresOnTheRobotsOwnBaseAndBoxEstimates) {
+  for (const char* motion : {"lift", "updown"}) {
+    const SimReport truth = run(motion);
+    const SimReport r = run(motion, -1.0, "none", "estimate", "estimate");
+    expect_paper_figures(r);
+    EXPECT_EQ(r.box, "estimate");
+    EXPECT_GT(r.box_estimate_position_error_max, 0.0) << motion;
+    EXPECT_LT(r.box_estimate_position_error_max, 0.01) << motion;
+    EXPECT_LT(r.box_estimate_orientation_error_max, 0.05) << motion;
+    EXPECT_LT(r.base_position_error_max, 0.02) << motion;
+    for (int a = 0; a < 3; ++a)
+      EXPECT_NEAR(r.position_error[a].max, truth.position_error[a].max, 0.01) << motion << " axis " << a;
+    EXPECT_GE(r.compression_min, 20.0) << motion;
   }
 }
 

@@ -44,7 +44,7 @@ constexpr const char* kUsage =
     "                    [--robot-elbow-margin RAD] [--reference-postures N]\n"
     "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
     "                    [--drives none|memory|udp:LOCAL:PEER [--sensors udp:LOCAL:PEER]]\n"
-    "                    [--base truth|estimate]\n"
+    "                    [--base truth|estimate] [--box truth|estimate]\n"
     "                    [--record-trace DIR] [--log-every N] [--no-plots]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
     "  kinematically driven person; writes DIR/log.csv, DIR/log.mcap (ROS 2 messages),\n"
@@ -158,6 +158,10 @@ bool read_run_option(Arguments& args, SimOptions& opt) {
     opt.drives = args.value();
     if (opt.drives != "none" && opt.drives != "memory" && opt.drives.rfind("udp:", 0) != 0)
       throw ergolift::InputError("--drives: '" + opt.drives + "' is none, memory or udp:LOCAL:PEER");
+  } else if (a == "--box") {
+    opt.box = args.value();
+    if (opt.box != "truth" && opt.box != "estimate")
+      throw ergolift::InputError("--box: '" + opt.box + "' is truth or estimate");
   } else if (a == "--base") {
     opt.base = args.value();
     if (opt.base != "truth" && opt.base != "estimate")
@@ -271,6 +275,10 @@ std::string report_json(const SimReport& r) {
     o << "  \"base_estimate\": {\"position_error_max\": " << num(r.base_position_error_max)
       << ", \"velocity_error_max\": " << num(r.base_velocity_error_max)
       << ", \"stance_switches\": " << r.base_stance_switches << "},\n";
+  if (r.box == "estimate")
+    o << "  \"box_estimate\": {\"position_error_max\": " << num(r.box_estimate_position_error_max)
+      << ", \"orientation_error_max\": " << num(r.box_estimate_orientation_error_max)
+      << ", \"yaw_error_max\": " << num(r.box_estimate_yaw_error_max) << "},\n";
   o
     << "  \"wall_time\": " << num(r.wall_time) << ",\n"
     << "  \"summary\": " << quoted(report_summary(r)) << "\n}\n";
@@ -318,6 +326,9 @@ std::string report_summary(const SimReport& r) {
   if (r.base == "estimate")
     add("  robot base estimated from the IMU and the stance foot: error max %.2f mm, %.2f mm/s; %ld stance switches\n",
         1e3 * r.base_position_error_max, 1e3 * r.base_velocity_error_max, r.base_stance_switches);
+  if (r.box == "estimate")
+    add("  box estimated from the hands that hold it: error max %.2f mm, %.2g rad (yaw %.2g rad)\n",
+        1e3 * r.box_estimate_position_error_max, r.box_estimate_orientation_error_max, r.box_estimate_yaw_error_max);
   return t;
 }
 

@@ -63,7 +63,7 @@ struct ClosedLoop {
 
     auto in = std::make_unique<control::ControllerInputs<S>>();
     auto out = std::make_unique<control::ControllerOutputs<S>>();
-    SensorModel<S> sensors(opt);
+    SensorModel<S> sensors(opt, setup.scenario.parameters.at("object_estimate_robot_weight").at(0));
     const int n_ticks = static_cast<int>(std::lround(duration / dt));
     ClosedLoopMeasures<S> measured(opt, dt, n_ticks, params.advancement_gain, setup.q_robot_start, postures.back(),
                                    path.front(), path.back(), stepper.world().robot_root_height());

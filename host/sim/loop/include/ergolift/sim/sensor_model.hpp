@@ -7,14 +7,20 @@
 // run is repeatable. With SimOptions::base "estimate" the robot's base position and linear
 // velocity are the robot's own estimate (estimation::BaseEstimator: an ideal IMU, the joint
 // encoders and the feet's measured normal forces), started from the world's at the first
-// tick, and its error against the world's is measured.
+// tick, and its error against the world's is measured. With SimOptions::box "estimate" the
+// box's pose and twist are estimation::ObjectEstimator's, from the robot's hands (at the base
+// the controller sees) and the person's, reset to the world's box at the first tick.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <random>
+
+#include <Eigen/Geometry>
 
 #include <Eigen/Core>
 
 #include "ergolift/estimation/base_estimator.hpp"
+#include "ergolift/estimation/object_estimator.hpp"
 #include "ergolift/sim/person_driver.hpp"
 #include "ergolift/sim/simulation.hpp"
 #include "ergolift/sim/world.hpp"
@@ -24,9 +30,10 @@ namespace ergolift::sim {
 template <class S>
 class SensorModel {
  public:
-  explicit SensorModel(const SimOptions& opt)
+  SensorModel(const SimOptions& opt, double object_estimate_robot_weight)
       : rng_(opt.seed), shoe_force_noise_(opt.shoe_force_noise), shoe_moment_noise_(opt.shoe_moment_noise),
-        estimate_base_(opt.base == "estimate") {}
+        estimate_base_(opt.base == "estimate"), estimate_box_(opt.box == "estimate"),
+        robot_weight_(object_estimate_robot_weight) {}
 
   void read(const World& world, const typename PersonDriver<S>::Tick& person, double t,
             control::ControllerInputs<S>& in) {
@@ -52,6 +59,7 @@ class SensorModel {
       in.shoe_wrenches(i) =
           person.w_feet(i) + gauss_(rng_) * ((i % 6) < 3 ? shoe_force_noise_ : shoe_moment_noise_);
     in.human_momentum_rate = person.momentum_rate;
+    if (estimate_box_) estimate_box(in);
   }
 
   // The base estimate's figures, into the report.
@@ -60,6 +68,10 @@ class SensorModel {
     r.base_position_error_max = position_error_max_;
     r.base_velocity_error_max = velocity_error_max_;
     r.base_stance_switches = estimator_.switches();
+    r.box = estimate_box_ ? "estimate" : "truth";
+    r.box_estimate_position_error_max = box_position_error_max_;
+    r.box_estimate_orientation_error_max = box_orientation_error_max_;
+    r.box_estimate_yaw_error_max = box_yaw_error_max_;
   }
 
  private:
@@ -88,10 +100,30 @@ class SensorModel {
     in.nu_robot.template head<3>() = estimator_.velocity().template head<3>();
   }
 
+  // in.q_object and in.nu_object hold the world's box; they become the estimate's.
+  void estimate_box(control::ControllerInputs<S>& in) {
+    if (!box_started_) {
+      box_estimator_.reset(in.q_robot, in.q_human, in.q_object.p_IB, in.q_object.R_IB, robot_weight_);
+      box_started_ = true;
+    }
+    box_estimator_.update(in.q_robot, in.nu_robot, in.q_human, in.nu_human);
+    const Eigen::Matrix3d R_err = box_estimator_.rotation() * in.q_object.R_IB.transpose();
+    box_position_error_max_ = std::max(box_position_error_max_, (box_estimator_.position() - in.q_object.p_IB).norm());
+    box_orientation_error_max_ = std::max(box_orientation_error_max_, Eigen::AngleAxisd(R_err).angle());
+    box_yaw_error_max_ = std::max(box_yaw_error_max_, std::abs(std::atan2(R_err(1, 0), R_err(0, 0))));
+    in.q_object.p_IB = box_estimator_.position();
+    in.q_object.R_IB = box_estimator_.rotation();
+    in.nu_object.template head<6>() = box_estimator_.twist();
+  }
+
   std::mt19937 rng_;
   std::normal_distribution<double> gauss_{0.0, 1.0};
   double shoe_force_noise_, shoe_moment_noise_;
   bool estimate_base_ = false, base_started_ = false;
+  bool estimate_box_ = false, box_started_ = false;
+  double robot_weight_ = 0.5;
+  estimation::ObjectEstimator<S> box_estimator_;
+  double box_position_error_max_ = 0.0, box_orientation_error_max_ = 0.0, box_yaw_error_max_ = 0.0;
   estimation::BaseEstimator<S> estimator_;
   double position_error_max_ = 0.0, velocity_error_max_ = 0.0;
 };

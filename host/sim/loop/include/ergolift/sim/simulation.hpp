@@ -97,6 +97,11 @@ struct SimOptions {
   // (estimation::BaseEstimator on an ideal IMU, the joints and the feet's measured normal
   // forces, as the robot computer would estimate it; sensor_model.hpp).
   std::string base = "truth";
+  // The box's pose and twist the controller sees: "truth" (the world's) or "estimate"
+  // (estimation::ObjectEstimator on the kinematics of the robot's hands, at the base the
+  // controller sees, and of the person's, weighted by the scenario's
+  // object_estimate_robot_weight).
+  std::string box = "truth";
   int robot_computer_timeout_ms = 10000;  // udp: longest wait for the robot computer's answer
   int robot_computer_startup_ms = 60000;  // udp: longest wait for it to start answering
   // With drives memory: record a hardware-in-loop trace (firmware/rt trace.hpp) here.
@@ -183,6 +188,11 @@ struct SimReport {
   double base_position_error_max = 0.0;   // m
   double base_velocity_error_max = 0.0;   // m/s
   long base_stance_switches = 0;
+  // With SimOptions::box "estimate": the box's estimate against the world's box.
+  std::string box = "truth";
+  double box_estimate_position_error_max = 0.0;     // m
+  double box_estimate_orientation_error_max = 0.0;  // rad
+  double box_estimate_yaw_error_max = 0.0;          // rad, about the world's z
 };
 
 // Runs the paper scenario. Throws ergolift::InputError / std::runtime_error on bad input.
