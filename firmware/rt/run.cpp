@@ -19,6 +19,7 @@
 
 #include ERGOLIFT_RT_CONTROLLER_HEADER  // first: the controller is compiled once, in its library
 #include ERGOLIFT_RT_DRIVES_HEADER
+#include "event_logger.hpp"
 #include "run_setup.hpp"
 #include "ergolift/platform/candump_log.hpp"
 #include "ergolift/platform/udp_socket.hpp"
@@ -34,27 +35,6 @@ bool parse_udp(const std::string& option, const std::string& text, std::uint16_t
   std::cerr << "ergolift-rt run: " << option << ": '" << text << "' is not udp:LOCAL_PORT:PEER_PORT\n";
   return false;
 }
-
-// The master's events of the last cycle on stderr, one line each (NMT state changes of the
-// enable sequence left out); the first `limit` of a run, the rest counted.
-struct EventLog {
-  long shown = 0, more = 0;
-  void drain(Computer& computer, std::uint64_t cycle, long limit = 50) {
-    can::Event e;
-    while (computer.drives().master().events().pop(e)) {
-      if (e.kind == can::EventKind::nmt_state) continue;
-      if (shown < limit) {
-        std::cerr << "event: cycle " << cycle << ": " << computer.drives().describe(e) << "\n";
-        ++shown;
-      } else {
-        ++more;
-      }
-    }
-  }
-  void finish() const {
-    if (more > 0) std::cerr << "event: " << more << " more events\n";
-  }
-};
 
 std::vector<std::string> sensor_names() {
   control::ControllerInputs<S> in;
@@ -88,7 +68,7 @@ int run_replay(const Options& o, const std::string& dir) {
   platform::ReplayTransport replay(std::move(feedback), expected.frames.size() + 1024);
   auto sensors = std::make_unique<control::ControllerInputs<S>>();
   int run_cycles = 0, failed_ticks = 0, fault_cycles = 0;
-  EventLog events;
+  EventLogger events(computer->drives());
   for (const CycleRow& row : rows) {
     unpack([&](auto f) { visit_sensors<S>(*sensors, f); }, row.values.data());
     replay.advance_to(row.now_ns - t0);
@@ -98,7 +78,7 @@ int run_replay(const Options& o, const std::string& dir) {
       failed_ticks += r.tick != control::TickStatus::ok;
     }
     fault_cycles += r.drives_in_fault > 0;
-    events.drain(*computer, row.cycle);
+    events.collect(computer->drives(), row.cycle);
   }
   events.finish();
   if (!write_record(o.record, replay.sent())) return 1;
@@ -155,7 +135,7 @@ int run_udp(const Options& o) {
   auto sensors = std::make_unique<control::ControllerInputs<S>>();
   auto report = std::make_unique<Report<S>>();
   long cycles = 0, run_cycles = 0, failed_ticks = 0, fault_cycles = 0;
-  EventLog events;
+  EventLogger events(computer->drives());
   for (;;) {
     if (!link->wait_readable(o.timeout_ms)) {
       std::cerr << "error: --sensors " << o.sensors << ": no message from the simulator in " << o.timeout_ms << " ms\n";
@@ -196,7 +176,7 @@ int run_udp(const Options& o) {
       taken += static_cast<std::uint32_t>(computer->drives().take(t));
     }
     const CycleResult r = computer->step(h.phase, h.now_ns, *sensors, t);
-    events.drain(*computer, h.cycle);
+    events.collect(computer->drives(), h.cycle);
     fault_cycles += r.drives_in_fault > 0;
     ++cycles;
     if (h.phase == Phase::run) {

@@ -22,8 +22,8 @@
 
 #include ERGOLIFT_RT_CONTROLLER_HEADER  // first: the controller is compiled once, in its library
 #include ERGOLIFT_RT_DRIVES_HEADER
+#include "event_logger.hpp"
 #include "run_setup.hpp"
-#include "ergolift/handoff/spsc_queue.hpp"
 #include "ergolift/platform/dds/human_state_reader.hpp"
 #include "ergolift/platform/latency_histogram.hpp"
 #include "ergolift/platform/periodic_clock.hpp"
@@ -36,12 +36,6 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop.store(true, std::memory_order_relaxed); }
-
-struct LoggedEvent {
-  can::Event event;
-  std::uint64_t cycle = 0;
-};
-using EventQueue = handoff::SpscQueue<LoggedEvent, 1024>;
 
 // The drives' transport named by --can: nullptr after one line on stderr.
 std::unique_ptr<platform::Transport> open_transport(const Options& o, const platform::DrivesConfig& drives) {
@@ -71,20 +65,6 @@ std::unique_ptr<platform::Transport> open_transport(const Options& o, const plat
   auto t = platform::UdpTunnel::open(ts, error);
   if (!t) std::cerr << "error: --can " << o.can << ": " << error << "\n";
   return t;
-}
-
-// Prints the queued events until `done`, then what is left.
-void log_events(EventQueue& queue, const DriveBus& drives, const std::atomic<bool>& done) {
-  LoggedEvent e;
-  for (;;) {
-    const bool finished = done.load(std::memory_order_acquire);
-    while (queue.pop(e)) {
-      if (e.event.kind == can::EventKind::nmt_state) continue;
-      std::cerr << "event: cycle " << e.cycle << ": " << drives.describe(e.event) << "\n";
-    }
-    if (finished) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
 }
 
 // The process's real-time setup: each item refused one warning line, or with --require-rt
@@ -156,7 +136,7 @@ struct HoldSummary {
 // The loop: on each deadline the drives' answers in, the master updated, zero torques and
 // SYNC out. Allocation-free after the first cycle.
 HoldSummary hold_drives(const Options& o, DriveBus& drives, platform::Transport& t, platform::PeriodicClock& clock,
-                        EventQueue& queue, HumanWatch* human) {
+                        EventLogger& events, HumanWatch* human) {
   HoldSummary s;
   clock.start();
   while (!g_stop.load(std::memory_order_relaxed) && (o.cycles == 0 || s.cycles < static_cast<std::uint64_t>(o.cycles))) {
@@ -171,8 +151,7 @@ HoldSummary hold_drives(const Options& o, DriveBus& drives, platform::Transport&
       in_fault += drives.master().joint(j).status == can::JointStatus::fault;
     s.fault_cycles += in_fault > 0;
     (void)drives.send(t, nullptr, now);
-    can::Event e;
-    while (drives.master().events().pop(e)) (void)queue.push({e, s.cycles});
+    events.collect(drives, s.cycles);
     const std::int64_t work = platform::PeriodicClock::now_ns() - now;
     if (work > s.work_max_ns) s.work_max_ns = work;
     ++s.cycles;
@@ -180,7 +159,7 @@ HoldSummary hold_drives(const Options& o, DriveBus& drives, platform::Transport&
   return s;
 }
 
-void report(const Options& o, const HoldSummary& s, const platform::ClockStatistics& c, const EventQueue& queue,
+void report(const Options& o, const HoldSummary& s, const platform::ClockStatistics& c, const EventLogger& events,
             double period_s) {
   std::cout << "ergolift-rt run --clock realtime: " << s.cycles << " cycles of " << period_s * 1e3 << " ms over "
             << o.can << "; drives ";
@@ -192,7 +171,7 @@ void report(const Options& o, const HoldSummary& s, const platform::ClockStatist
             << "  overruns " << c.overruns << " (" << c.missed_deadlines << " deadlines missed); wake-up latency p50 "
             << c.wake_up.quantile_us(0.5) << " us, p99 " << c.wake_up.quantile_us(0.99) << " us, max "
             << static_cast<double>(c.wake_up.max_ns()) / 1e3 << " us; longest cycle " << static_cast<double>(s.work_max_ns) / 1e3
-            << " us; " << queue.dropped() << " events dropped\n";
+            << " us; " << events.dropped() << " events dropped\n";
 }
 
 }  // namespace
@@ -225,20 +204,13 @@ int run_realtime(const Options& o) {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
 
-  auto queue = std::make_unique<EventQueue>();
-  std::atomic<bool> done{false};
-  std::thread logger(log_events, std::ref(*queue), std::cref(computer->drives()), std::cref(done));
+  EventLogger events(computer->drives());
   // After the logger thread exists: the loop thread alone takes the FIFO priority and the CPU.
-  if (!acquire(o)) {
-    done.store(true, std::memory_order_release);
-    logger.join();
-    return 1;
-  }
+  if (!acquire(o)) return 1;
   platform::PeriodicClock clock(static_cast<std::int64_t>(period_s * 1e9 + 0.5));
-  const HoldSummary s = hold_drives(o, computer->drives(), *transport, clock, *queue, human ? &*human : nullptr);
-  done.store(true, std::memory_order_release);
-  logger.join();
-  report(o, s, clock.statistics(), *queue, period_s);
+  const HoldSummary s = hold_drives(o, computer->drives(), *transport, clock, events, human ? &*human : nullptr);
+  events.finish();
+  report(o, s, clock.statistics(), events, period_s);
   if (human) human->report(std::cout, *reader);
   if (s.enabled_at < 0) {
     std::cerr << "error: --can " << o.can << ": the drives did not all enable in " << s.cycles << " cycles\n";

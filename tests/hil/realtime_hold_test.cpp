@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <sched.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -116,6 +118,11 @@ struct DrivesAcrossTheTunnel {
   }
   std::string can() const { return "udp:" + std::to_string(rt_port) + ":" + std::to_string(tunnel->local_port()); }
   void run(const std::atomic<bool>& exited) {
+    // The drives answer within the cycle, as a robot's do: this thread on SCHED_FIFO where
+    // the machine permits it (below the loop's 80), so that a busy machine does not starve it.
+    sched_param p{};
+    p.sched_priority = 70;
+    (void)pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
     sim_drives->power_on(*tunnel, platform::PeriodicClock::now_ns());
     while (!exited.load()) {
       const std::int64_t now = platform::PeriodicClock::now_ns();
@@ -136,8 +143,7 @@ double figure(const std::string& text, const std::string& pattern) {
 TEST(RealtimeClock, HoldsTheScenariosSimulatedDrivesEnabledAtZeroTorque) {
   DrivesAcrossTheTunnel d;
   ASSERT_TRUE(d.tunnel);
-  const RtRun r = run_rt({"--clock", "realtime", "--can", d.can(), "--references", kReferences, "--cycles", "2000",
-                          "--priority", "0"},
+  const RtRun r = run_rt({"--clock", "realtime", "--can", d.can(), "--references", kReferences, "--cycles", "2000"},
                          "hold", [&](const std::atomic<bool>& exited) { d.run(exited); });
   std::printf("%s%s", r.out.c_str(), r.err.c_str());
   EXPECT_EQ(r.status, 0) << r.err;
@@ -164,7 +170,7 @@ TEST(RealtimeClock, ThePersonsStateFromDdsReachesEveryCycle) {
   pid_t stream = 0;
   ASSERT_EQ(posix_spawn(&stream, ERGOLIFT_STREAM_BIN, nullptr, nullptr, argv.data(), environ), 0);
   const RtRun r = run_rt({"--clock", "realtime", "--can", d.can(), "--references", kReferences, "--cycles", "3000",
-                          "--priority", "0", "--human", "dds"},
+                          "--human", "dds"},
                          "dds", [&](const std::atomic<bool>& exited) { d.run(exited); });
   int stream_status = 0;
   waitpid(stream, &stream_status, 0);
