@@ -1,4 +1,7 @@
 # The computation of a tick: header-only, fixed-size, no heap, no exceptions, no I/O.
+# include/ergolift/: rbd/ (rigid-body algorithms on the generated models), qp/ (the dense
+# QP solver), control/ (the collaborative controller and its tasks), can/ (CANopen and CiA
+# 402), estimation/ (the robot's floating base and the box from its own sensors).
 add_library(ergolift_core INTERFACE)
 target_include_directories(ergolift_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ergolift_core INTERFACE ergolift_shared Eigen3::Eigen)
