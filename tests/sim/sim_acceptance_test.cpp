@@ -184,6 +184,26 @@ TEST(SimAcceptance, BothMotionsMeetThePaperFiguresOnTheRobotsOwnBaseAndBoxEstima
   }
 }
 
+// With a noisy IMU (white noise per tick: orientation 2e-4 rad, about what a fused IMU's
+// orientation jitters by at 1 kHz; gyro 4e-3 rad/s, a MEMS gyro's noise density over a 1 kHz
+// bandwidth) the lift on the robot's own estimates still meets the paper's figures. Measured:
+// base within 4.2 mm, 9.1 mm/s and 9.1e-4 rad, CoP margin 57 mm (73 mm without the noise).
+TEST(SimAcceptance, TheLiftMeetsThePaperFiguresOnANoisyImu) {
+  SimOptions opt;
+  opt.scenario = std::string(ERGOLIFT_SOURCE_DIR) + "/models/scenarios/paper.yaml";
+  opt.motion = "lift";
+  opt.base = "estimate";
+  opt.box = "estimate";
+  opt.imu_orientation_noise = 2e-4;
+  opt.imu_gyro_noise = 4e-3;
+  const SimReport r = ergolift::sim::run_paper_simulation(opt);
+  std::printf("%s", ergolift::sim::report_summary(r).c_str());
+  expect_paper_figures(r);
+  EXPECT_GT(r.base_orientation_error_max, 1e-4);  // the noise reached the controller
+  EXPECT_LT(r.base_position_error_max, 0.02);
+  EXPECT_GT(r.cop_margin_min, 0.02);
+}
+
 // The whole lift through the CAN stack gives the direct connection's measures within
 // tolerance (the drives quantise the torques to a thousandth of their rating).
 TEST(SimAcceptance, TheLiftThroughTheCanStackMatchesTheDirectConnection) {

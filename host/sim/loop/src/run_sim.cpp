@@ -44,7 +44,7 @@ constexpr const char* kUsage =
     "                    [--robot-elbow-margin RAD] [--reference-postures N]\n"
     "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
     "                    [--drives none|memory|udp:LOCAL:PEER [--sensors udp:LOCAL:PEER]]\n"
-    "                    [--base truth|estimate] [--box truth|estimate]\n"
+    "                    [--base truth|estimate [--imu-noise RAD,RAD_S]] [--box truth|estimate]\n"
     "                    [--record-trace DIR] [--log-every N] [--no-plots]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
     "  kinematically driven person; writes DIR/log.csv, DIR/log.mcap (ROS 2 messages),\n"
@@ -186,6 +186,14 @@ bool read_run_option(Arguments& args, SimOptions& opt) {
     opt.shoe_moment_noise = args.number(v.substr(comma + 1));
     if (opt.shoe_force_noise < 0 || opt.shoe_moment_noise < 0)
       throw ergolift::InputError("--shoe-noise: must not be negative");
+  } else if (a == "--imu-noise") {
+    const std::string v = args.value();
+    const auto comma = v.find(',');
+    if (comma == std::string::npos) throw ergolift::InputError("--imu-noise: expected RAD,RAD_S");
+    opt.imu_orientation_noise = args.number(v.substr(0, comma));
+    opt.imu_gyro_noise = args.number(v.substr(comma + 1));
+    if (opt.imu_orientation_noise < 0 || opt.imu_gyro_noise < 0)
+      throw ergolift::InputError("--imu-noise: must not be negative");
   } else {
     return false;
   }
@@ -274,6 +282,7 @@ std::string report_json(const SimReport& r) {
   if (r.base == "estimate")
     o << "  \"base_estimate\": {\"position_error_max\": " << num(r.base_position_error_max)
       << ", \"velocity_error_max\": " << num(r.base_velocity_error_max)
+      << ", \"orientation_error_max\": " << num(r.base_orientation_error_max)
       << ", \"stance_switches\": " << r.base_stance_switches << "},\n";
   if (r.box == "estimate")
     o << "  \"box_estimate\": {\"position_error_max\": " << num(r.box_estimate_position_error_max)
@@ -324,8 +333,9 @@ std::string report_summary(const SimReport& r) {
   add("  controller compute per tick p50 %.3f ms, p99 %.3f ms; %d failed QP ticks\n", r.tick_ms_p50,
       r.tick_ms_p99, r.qp_failed_ticks);
   if (r.base == "estimate")
-    add("  robot base estimated from the IMU and the stance foot: error max %.2f mm, %.2f mm/s; %ld stance switches\n",
-        1e3 * r.base_position_error_max, 1e3 * r.base_velocity_error_max, r.base_stance_switches);
+    add("  robot base estimated from the IMU and the stance foot: error max %.2f mm, %.2f mm/s, %.2g rad; %ld stance switches\n",
+        1e3 * r.base_position_error_max, 1e3 * r.base_velocity_error_max, r.base_orientation_error_max,
+        r.base_stance_switches);
   if (r.box == "estimate")
     add("  box estimated from the hands that hold it: error max %.2f mm, %.2g rad (yaw %.2g rad)\n",
         1e3 * r.box_estimate_position_error_max, r.box_estimate_orientation_error_max, r.box_estimate_yaw_error_max);

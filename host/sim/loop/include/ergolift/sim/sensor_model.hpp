@@ -33,7 +33,8 @@ class SensorModel {
   SensorModel(const SimOptions& opt, double object_estimate_robot_weight)
       : rng_(opt.seed), shoe_force_noise_(opt.shoe_force_noise), shoe_moment_noise_(opt.shoe_moment_noise),
         estimate_base_(opt.base == "estimate"), estimate_box_(opt.box == "estimate"),
-        robot_weight_(object_estimate_robot_weight) {}
+        robot_weight_(object_estimate_robot_weight), imu_rng_(opt.seed + 1),
+        imu_orientation_noise_(opt.imu_orientation_noise), imu_gyro_noise_(opt.imu_gyro_noise) {}
 
   void read(const World& world, const typename PersonDriver<S>::Tick& person, double t,
             control::ControllerInputs<S>& in) {
@@ -67,6 +68,7 @@ class SensorModel {
     r.base = estimate_base_ ? "estimate" : "truth";
     r.base_position_error_max = position_error_max_;
     r.base_velocity_error_max = velocity_error_max_;
+    r.base_orientation_error_max = orientation_error_max_;
     r.base_stance_switches = estimator_.switches();
     r.box = estimate_box_ ? "estimate" : "truth";
     r.box_estimate_position_error_max = box_position_error_max_;
@@ -91,13 +93,24 @@ class SensorModel {
         rank += S::contacts[i].agent == control::Agent::robot && S::contacts[i].kind == control::ContactKind::foot;
       if (rank < 2) fz[static_cast<std::size_t>(rank)] = f.normal_force;
     }
-    const Eigen::Vector3d omega_B = in.q_robot.R_IB.transpose() * in.nu_robot.template segment<3>(3);
-    estimator_.update(in.q_robot.R_IB, omega_B, in.q_robot.s, in.nu_robot.template tail<Robot::n_joints>(), fz);
+    // The IMU: the world's orientation and angular velocity (base frame) with white noise
+    // (its own generator, so that the shoes' noise sequence is the same with or without it).
+    Eigen::Vector3d tilt, gyro_error;
+    for (int a = 0; a < 3; ++a) tilt(a) = imu_orientation_noise_ * gauss_(imu_rng_);
+    for (int a = 0; a < 3; ++a) gyro_error(a) = imu_gyro_noise_ * gauss_(imu_rng_);
+    const Eigen::Matrix3d R_imu =
+        in.q_robot.R_IB * (tilt.norm() > 0.0 ? Eigen::AngleAxisd(tilt.norm(), tilt.normalized()).toRotationMatrix()
+                                             : Eigen::Matrix3d::Identity());
+    const Eigen::Vector3d omega_B = in.q_robot.R_IB.transpose() * in.nu_robot.template segment<3>(3) + gyro_error;
+    estimator_.update(R_imu, omega_B, in.q_robot.s, in.nu_robot.template tail<Robot::n_joints>(), fz);
     position_error_max_ = std::max(position_error_max_, (estimator_.configuration().p_IB - in.q_robot.p_IB).norm());
     velocity_error_max_ = std::max(
         velocity_error_max_, (estimator_.velocity().template head<3>() - in.nu_robot.template head<3>()).norm());
+    orientation_error_max_ = std::max(orientation_error_max_,
+                                      Eigen::AngleAxisd(R_imu * in.q_robot.R_IB.transpose()).angle());
     in.q_robot.p_IB = estimator_.configuration().p_IB;
-    in.nu_robot.template head<3>() = estimator_.velocity().template head<3>();
+    in.q_robot.R_IB = R_imu;
+    in.nu_robot.template head<6>() = estimator_.velocity().template head<6>();
   }
 
   // in.q_object and in.nu_object hold the world's box; they become the estimate's.
@@ -125,7 +138,9 @@ class SensorModel {
   estimation::ObjectEstimator<S> box_estimator_;
   double box_position_error_max_ = 0.0, box_orientation_error_max_ = 0.0, box_yaw_error_max_ = 0.0;
   estimation::BaseEstimator<S> estimator_;
-  double position_error_max_ = 0.0, velocity_error_max_ = 0.0;
+  double position_error_max_ = 0.0, velocity_error_max_ = 0.0, orientation_error_max_ = 0.0;
+  std::mt19937 imu_rng_;
+  double imu_orientation_noise_ = 0.0, imu_gyro_noise_ = 0.0;
 };
 
 }  // namespace ergolift::sim

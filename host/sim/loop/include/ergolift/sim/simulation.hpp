@@ -36,6 +36,11 @@ struct SimOptions {
   double duration = -1.0;           // s; < 0: the motion's duration
   double shoe_force_noise = 0.0;    // N, standard deviation per force component
   double shoe_moment_noise = 0.0;   // N m, per moment component
+  // With base "estimate": the IMU's white noise, standard deviations per axis, of its
+  // orientation (rad) and of its gyro (rad/s); the controller sees the IMU's orientation
+  // and angular velocity as measured.
+  double imu_orientation_noise = 0.0;
+  double imu_gyro_noise = 0.0;
   unsigned seed = 1;
   // The box's heights (m above the soles: the handles' height): where the world starts with
   // the box at the robot's hands, and where the lift ends (for a motion file: the robot's
@@ -187,6 +192,7 @@ struct SimReport {
   std::string base = "truth";
   double base_position_error_max = 0.0;   // m
   double base_velocity_error_max = 0.0;   // m/s
+  double base_orientation_error_max = 0.0;  // rad, the IMU's
   long base_stance_switches = 0;
   // With SimOptions::box "estimate": the box's estimate against the world's box.
   std::string box = "truth";
