@@ -24,6 +24,7 @@
 #include ERGOLIFT_RT_DRIVES_HEADER
 #include "event_logger.hpp"
 #include "run_setup.hpp"
+#include "ergolift/control/human_inputs.hpp"
 #include "ergolift/platform/dds/human_state_reader.hpp"
 #include "ergolift/platform/latency_histogram.hpp"
 #include "ergolift/platform/periodic_clock.hpp"
@@ -80,10 +81,14 @@ bool acquire(const Options& o) {
 }
 
 // What the cycles saw of the person's state: every cycle polls the hand-off once.
+// Each new sample becomes the controller's person inputs (control::human_inputs: the shoes'
+// wrenches carried to the soles), ready for the tick.
 class HumanWatch {
  public:
-  HumanWatch(const platform::dds::HumanStateBox& box, double max_age_s)
-      : monitor_(box, static_cast<std::int64_t>(max_age_s * 1e9)), max_age_s_(max_age_s) {}
+  HumanWatch(const platform::dds::HumanStateBox& box, double max_age_s, const control::ShoeFrames& shoes)
+      : monitor_(box, static_cast<std::int64_t>(max_age_s * 1e9)), max_age_s_(max_age_s), shoes_(shoes),
+        inputs_(std::make_unique<control::ControllerInputs<S>>()),
+        ws_(std::make_unique<rbd::Workspace<typename S::Human>>()) {}
 
   void poll() noexcept {
     timespec t{};
@@ -96,7 +101,9 @@ class HumanWatch {
     }
     if (v.is_new) {
       ++samples_;
-      wrong_joints_ += v.state.n_joints != static_cast<std::uint32_t>(S::Human::n_joints);
+      const control::HumanInputStatus status = control::human_inputs<S>(v.state, shoes_, *ws_, *inputs_);
+      wrong_joints_ += status == control::HumanInputStatus::joint_count;
+      without_shoes_ += status == control::HumanInputStatus::no_shoes;
       arrival_age_.add(v.age_ns);
     }
     stale_cycles_ += v.status == HumanStateStatus::stale;
@@ -109,7 +116,7 @@ class HumanWatch {
     for (auto n : r.rejected) rejected += n;
     out << "  person's state over DDS: " << samples_ << " samples in the cycles (" << r.received << " received, "
         << rejected << " rejected by the reader's checks, " << wrong_joints_ << " with a joint count other than "
-        << S::Human::n_joints << "); age on reaching a cycle p50 " << arrival_age_.quantile_us(0.5) / 1e3
+        << S::Human::n_joints << ", " << without_shoes_ << " without shoe data); age on reaching a cycle p50 " << arrival_age_.quantile_us(0.5) / 1e3
         << " ms, p99 " << arrival_age_.quantile_us(0.99) / 1e3 << " ms, max "
         << static_cast<double>(arrival_age_.max_ns()) / 1e6 << " ms; "
         << stale_cycles_ << " cycles on a state older than " << max_age_s_ * 1e3 << " ms, " << cycles_without_
@@ -120,7 +127,10 @@ class HumanWatch {
  private:
   platform::dds::HumanStateMonitor monitor_;
   double max_age_s_;
-  std::uint64_t samples_ = 0, wrong_joints_ = 0, stale_cycles_ = 0, cycles_without_ = 0;
+  control::ShoeFrames shoes_;
+  std::unique_ptr<control::ControllerInputs<S>> inputs_;  // the person's part: the newest sample's
+  std::unique_ptr<rbd::Workspace<typename S::Human>> ws_;
+  std::uint64_t samples_ = 0, wrong_joints_ = 0, without_shoes_ = 0, stale_cycles_ = 0, cycles_without_ = 0;
   // Publisher to the first cycle that sees the sample: 10 µs buckets, to 10 ms.
   platform::LatencyHistogram<10'000> arrival_age_;
 };
@@ -199,7 +209,13 @@ int run_realtime(const Options& o) {
       std::cerr << "error: --human dds: " << e.what() << "\n";
       return 1;
     }
-    human.emplace(*box, loop.human_state_max_age_s);
+    control::ShoeFrames shoes;
+    if (!control::find_shoe_frames<S>(control::kDefaultShoeFrames, shoes)) {
+      std::cerr << "error: --human dds: the scenario's person has no shoe force-torque frames "
+                   "l_shoe_front_ft, l_shoe_rear_ft, r_shoe_front_ft, r_shoe_rear_ft on its feet\n";
+      return 1;
+    }
+    human.emplace(*box, loop.human_state_max_age_s, shoes);
   }
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);

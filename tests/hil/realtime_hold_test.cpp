@@ -182,6 +182,7 @@ TEST(RealtimeClock, ThePersonsStateFromDdsReachesEveryCycle) {
   EXPECT_LE(samples, 150.0) << r.out;
   EXPECT_EQ(figure(r.out, R"(([0-9]+) rejected by the reader)"), 0.0) << r.out;
   EXPECT_EQ(figure(r.out, R"(([0-9]+) with a joint count other than 29)"), 0.0) << r.out;
+  EXPECT_EQ(figure(r.out, R"(([0-9]+) without shoe data)"), 0.0) << r.out;  // each became the person's inputs
   // Publisher to cycle: the transport and at most one period of the loop.
   EXPECT_LT(figure(r.out, R"(age on reaching a cycle p50 ([0-9.e+-]+) ms)"), 5.0) << r.out;
   EXPECT_GE(figure(r.out, R"(([0-9]+) cycles on a state older than 50 ms)"), 500.0) << r.out;

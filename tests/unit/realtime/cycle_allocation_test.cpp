@@ -1,6 +1,7 @@
 // What the robot computer's cycle does besides the controller's tick, 10^5 times with the
 // heap counted: the person's state taken through the DDS reader's seqlock hand-off while a
-// writer thread publishes into it, the base and box estimates, the events pushed into the
+// writer thread publishes into it and turned into the controller's inputs, the base and box
+// estimates, the events pushed into the
 // telemetry queue a logger thread drains, and the clock's histogram. No allocation.
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <thread>
 
+#include "ergolift/control/human_inputs.hpp"
 #include "ergolift/estimation/base_estimator.hpp"
 #include "ergolift/estimation/object_estimator.hpp"
 #include "ergolift/gen/paper/scenario.hpp"
@@ -44,6 +46,7 @@ TEST(RobotComputerCycle, TheHandOffTheEstimatorsAndTheTelemetryQueueAllocateNoth
   std::thread writer([&] {
     platform::dds::HumanStateSample sample;
     sample.state.n_joints = S::Human::n_joints;
+    sample.state.flags = msg::kShoesValid;
     for (std::uint64_t k = 1; !done.load(std::memory_order_relaxed); ++k) {
       sample.state.sequence_number = k;
       sample.state.publish_stamp_ns = static_cast<std::int64_t>(k) * 10'000;
@@ -63,11 +66,16 @@ TEST(RobotComputerCycle, TheHandOffTheEstimatorsAndTheTelemetryQueueAllocateNoth
   rbd::Velocity<S::Robot> nu_robot = rbd::Velocity<S::Robot>::Zero();
   rbd::Velocity<S::Human> nu_human = rbd::Velocity<S::Human>::Zero();
   Eigen::Matrix<double, S::Robot::n_joints, 1> s = Eigen::Matrix<double, S::Robot::n_joints, 1>::Zero();
-  std::uint64_t seen = 0;
+  std::uint64_t seen = 0, converted = 0;
+  control::ShoeFrames shoes;
+  ASSERT_TRUE(control::find_shoe_frames<S>(control::kDefaultShoeFrames, shoes));
+  auto inputs = std::make_unique<control::ControllerInputs<S>>();
+  auto ws_human = std::make_unique<rbd::Workspace<S::Human>>();
   test::HeapCounter counter;
   for (int k = 0; k < kCycles; ++k) {
     const auto& v = monitor.poll(static_cast<std::int64_t>(k) * 1'000'000);
     seen += v.is_new;
+    if (v.is_new) converted += control::human_inputs<S>(v.state, shoes, *ws_human, *inputs) == control::HumanInputStatus::ok;
     ages.add(v.age_ns);
     s(0) = 0.1 * std::sin(1e-3 * k);
     base->update(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), s, s * 0.0, {300.0, 300.0});
@@ -81,6 +89,7 @@ TEST(RobotComputerCycle, TheHandOffTheEstimatorsAndTheTelemetryQueueAllocateNoth
   logger.join();
   EXPECT_EQ(allocations, 0u);
   EXPECT_GT(seen, 0u);  // the hand-off delivered samples while the writer ran
+  EXPECT_EQ(converted, seen);
   EXPECT_EQ(ages.count(), static_cast<std::uint64_t>(kCycles));
   EXPECT_GT(drained + queue->dropped(), 0u);
 }
