@@ -140,7 +140,7 @@ struct HoldSummary {
   long enabled_at = -1;        // the first cycle with every drive enabled and fresh
   std::uint64_t not_ready_after_enable = 0;  // cycles that lost it again
   std::uint64_t fault_cycles = 0;
-  std::int64_t work_max_ns = 0;  // the longest cycle's work, from its wake-up
+  std::int64_t work_max_ns = 0;  // the longest cycle, from its deadline to the end of its work
 };
 
 // The loop: on each deadline the drives' answers in, the master updated, zero torques and

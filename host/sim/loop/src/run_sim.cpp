@@ -1,4 +1,6 @@
 // The `ergolift-sim` command line and its output files.
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -85,18 +87,23 @@ struct Arguments {
     if (used != v.size() || !std::isfinite(x)) throw ergolift::InputError(a + ": '" + v + "' is not a number");
     return x;
   }
+  // The next argument as two numbers A,B (`form` names them in the error).
+  std::array<double, 2> two_numbers(const char* form) {
+    const std::string v = value();
+    const auto comma = v.find(',');
+    if (comma == std::string::npos) throw ergolift::InputError(a + ": expected " + form);
+    return {number(v.substr(0, comma)), number(v.substr(comma + 1))};
+  }
 };
 
 // The options that place the agents and make their references; false for another argument.
 bool read_scene_option(Arguments& args, SimOptions& opt) {
   const std::string& a = args.a;
   if (a == "--robot-heights" || a == "--human-heights") {
-    const std::string v = args.value();
-    const auto comma = v.find(',');
-    if (comma == std::string::npos) throw ergolift::InputError(a + ": expected LOW,HIGH");
+    const auto v = args.two_numbers("LOW,HIGH");
     double* h = a == "--robot-heights" ? opt.robot_heights : opt.human_heights;
-    h[0] = args.number(v.substr(0, comma));
-    h[1] = args.number(v.substr(comma + 1));
+    h[0] = v[0];
+    h[1] = v[1];
     if (!(h[0] > 0 && h[1] > h[0])) throw ergolift::InputError(a + ": expected 0 < LOW < HIGH");
     // The person then stands at those hand heights instead of holding the handles.
     if (a == "--human-heights") opt.human_at_handles = false;
@@ -108,11 +115,9 @@ bool read_scene_option(Arguments& args, SimOptions& opt) {
     opt.robot_stand_height = args.number(args.value());
     if (!(opt.robot_stand_height > 0)) throw ergolift::InputError("--robot-stand-height: must be positive");
   } else if (a == "--robot-trunk-weights") {
-    const std::string v = args.value();
-    const auto comma = v.find(',');
-    if (comma == std::string::npos) throw ergolift::InputError(a + ": expected SQUAT,PATH");
-    opt.robot_squat_trunk_weight = args.number(v.substr(0, comma));
-    opt.robot_path_trunk_weight = args.number(v.substr(comma + 1));
+    const auto v = args.two_numbers("SQUAT,PATH");
+    opt.robot_squat_trunk_weight = v[0];
+    opt.robot_path_trunk_weight = v[1];
     if (!(opt.robot_squat_trunk_weight > 0 && opt.robot_path_trunk_weight > 0))
       throw ergolift::InputError(a + ": the weights must be positive");
   } else if (a == "--robot-elbow-margin") {
@@ -179,19 +184,15 @@ bool read_run_option(Arguments& args, SimOptions& opt) {
   } else if (a == "--seed") {
     opt.seed = static_cast<unsigned>(args.number(args.value()));
   } else if (a == "--shoe-noise") {
-    const std::string v = args.value();
-    const auto comma = v.find(',');
-    if (comma == std::string::npos) throw ergolift::InputError("--shoe-noise: expected N,NM");
-    opt.shoe_force_noise = args.number(v.substr(0, comma));
-    opt.shoe_moment_noise = args.number(v.substr(comma + 1));
+    const auto v = args.two_numbers("N,NM");
+    opt.shoe_force_noise = v[0];
+    opt.shoe_moment_noise = v[1];
     if (opt.shoe_force_noise < 0 || opt.shoe_moment_noise < 0)
       throw ergolift::InputError("--shoe-noise: must not be negative");
   } else if (a == "--imu-noise") {
-    const std::string v = args.value();
-    const auto comma = v.find(',');
-    if (comma == std::string::npos) throw ergolift::InputError("--imu-noise: expected RAD,RAD_S");
-    opt.imu_orientation_noise = args.number(v.substr(0, comma));
-    opt.imu_gyro_noise = args.number(v.substr(comma + 1));
+    const auto v = args.two_numbers("RAD,RAD_S");
+    opt.imu_orientation_noise = v[0];
+    opt.imu_gyro_noise = v[1];
     if (opt.imu_orientation_noise < 0 || opt.imu_gyro_noise < 0)
       throw ergolift::InputError("--imu-noise: must not be negative");
   } else {
