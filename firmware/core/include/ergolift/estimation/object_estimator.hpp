@@ -106,7 +106,7 @@ class ObjectEstimator {
     }
     p_mean /= total;
     d_mean /= total;
-    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();  // Σ w (R_IO d)(p)ᵀ in the box frame
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();  // Σ w (d − d̄)(p − p̄)ᵀ: box-frame points against where they are
     for (int k = 0; k < hands_; ++k) H += weight_[k] * (d_[k] - d_mean) * (p_[k] - p_mean).transpose();
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const Eigen::Vector3d sigma = svd.singularValues();
