@@ -9,6 +9,10 @@
 // reader's own thread (HumanStateReader: checked for NaN and range there), and each cycle
 // takes the newest sample through the seqlock hand-off (HumanStateMonitor), with its age
 // and sequence.
+// With --sensors udp:LOCAL:PEER the controller runs (run_controller): the base IMU and the
+// feet's forces arrive there each period (from `ergolift sim --realtime`, or a robot's
+// sensor bridge), the base and the box are the robot's own estimates
+// (estimation::OwnEstimates), and each tick's report goes back on the same socket.
 #include <atomic>
 #include <ctime>
 #include <optional>
@@ -23,8 +27,10 @@
 #include ERGOLIFT_RT_CONTROLLER_HEADER  // first: the controller is compiled once, in its library
 #include ERGOLIFT_RT_DRIVES_HEADER
 #include "event_logger.hpp"
+#include "human_watch.hpp"
+#include "sensors_link.hpp"
 #include "run_setup.hpp"
-#include "ergolift/control/human_inputs.hpp"
+#include "ergolift/estimation/own_estimates.hpp"
 #include "ergolift/platform/dds/human_state_reader.hpp"
 #include "ergolift/platform/latency_histogram.hpp"
 #include "ergolift/platform/periodic_clock.hpp"
@@ -36,6 +42,8 @@ namespace ergolift::rt {
 namespace {
 
 std::atomic<bool> g_stop{false};
+// The controller's timings (CLOCK_MONOTONIC).
+std::uint64_t monotonic_ns() noexcept { return static_cast<std::uint64_t>(platform::PeriodicClock::now_ns()); }
 extern "C" void on_stop_signal(int) { g_stop.store(true, std::memory_order_relaxed); }
 
 // The drives' transport named by --can: nullptr after one line on stderr.
@@ -79,61 +87,6 @@ bool acquire(const Options& o) {
   for (const auto& line : grant.refused) std::cerr << (grant.ok ? "warning: " : "error: --require-rt: ") << line << "\n";
   return grant.ok;
 }
-
-// What the cycles saw of the person's state: every cycle polls the hand-off once.
-// Each new sample becomes the controller's person inputs (control::human_inputs: the shoes'
-// wrenches carried to the soles), ready for the tick.
-class HumanWatch {
- public:
-  HumanWatch(const platform::dds::HumanStateBox& box, double max_age_s, const control::ShoeFrames& shoes)
-      : monitor_(box, static_cast<std::int64_t>(max_age_s * 1e9)), max_age_s_(max_age_s), shoes_(shoes),
-        inputs_(std::make_unique<control::ControllerInputs<S>>()),
-        ws_(std::make_unique<rbd::Workspace<typename S::Human>>()) {}
-
-  void poll() noexcept {
-    timespec t{};
-    ::clock_gettime(CLOCK_REALTIME, &t);  // the publisher stamps CLOCK_REALTIME
-    const auto& v = monitor_.poll(static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec);
-    using platform::dds::HumanStateStatus;
-    if (v.status == HumanStateStatus::none) {
-      ++cycles_without_;
-      return;
-    }
-    if (v.is_new) {
-      ++samples_;
-      const control::HumanInputStatus status = control::human_inputs<S>(v.state, shoes_, *ws_, *inputs_);
-      wrong_joints_ += status == control::HumanInputStatus::joint_count;
-      without_shoes_ += status == control::HumanInputStatus::no_shoes;
-      arrival_age_.add(v.age_ns);
-    }
-    stale_cycles_ += v.status == HumanStateStatus::stale;
-  }
-
-  void report(std::ostream& out, const platform::dds::HumanStateReader& reader) const {
-    const auto& v = monitor_.view();
-    const auto r = reader.statistics();
-    std::uint64_t rejected = 0;
-    for (auto n : r.rejected) rejected += n;
-    out << "  person's state over DDS: " << samples_ << " samples in the cycles (" << r.received << " received, "
-        << rejected << " rejected by the reader's checks, " << wrong_joints_ << " with a joint count other than "
-        << S::Human::n_joints << ", " << without_shoes_ << " without shoe data); age on reaching a cycle p50 " << arrival_age_.quantile_us(0.5) / 1e3
-        << " ms, p99 " << arrival_age_.quantile_us(0.99) / 1e3 << " ms, max "
-        << static_cast<double>(arrival_age_.max_ns()) / 1e6 << " ms; "
-        << stale_cycles_ << " cycles on a state older than " << max_age_s_ * 1e3 << " ms, " << cycles_without_
-        << " before the first; " << v.missed_total << " sequence numbers skipped, " << v.restarts
-        << " publisher restarts\n";
-  }
-
- private:
-  platform::dds::HumanStateMonitor monitor_;
-  double max_age_s_;
-  control::ShoeFrames shoes_;
-  std::unique_ptr<control::ControllerInputs<S>> inputs_;  // the person's part: the newest sample's
-  std::unique_ptr<rbd::Workspace<typename S::Human>> ws_;
-  std::uint64_t samples_ = 0, wrong_joints_ = 0, without_shoes_ = 0, stale_cycles_ = 0, cycles_without_ = 0;
-  // Publisher to the first cycle that sees the sample: 10 µs buckets, to 10 ms.
-  platform::LatencyHistogram<10'000> arrival_age_;
-};
 
 struct HoldSummary {
   std::uint64_t cycles = 0;
@@ -184,6 +137,120 @@ void report(const Options& o, const HoldSummary& s, const platform::ClockStatist
             << " us; " << events.dropped() << " events dropped\n";
 }
 
+
+struct RunSummary {
+  std::uint64_t cycles = 0;
+  long enabled_at = -1, active_at = -1;  // drives enabled; the controller's first tick
+  std::uint64_t ticks = 0, failed_ticks = 0, longest_failure_streak = 0;
+  std::uint64_t fault_cycles = 0;
+  std::int64_t work_max_ns = 0, tick_max_ns = 0;
+  bool activation_refused = false;
+};
+
+// The controller on the robot's own estimates: the drives' joints, the base from the IMU
+// and the stance foot, the person from DDS registered to the world at the grasp, the box
+// from both agents' hands. Zero torques until every drive is enabled, the first IMU sample
+// and the start's localization are in (and, with --human dds, the first usable person
+// sample); then the estimators start there, the controller activates and ticks every cycle.
+// Allocation-free after the first cycle.
+RunSummary run_controller(const Options& o, Computer& computer, platform::Transport& t, platform::PeriodicClock& clock,
+                          EventLogger& events, HumanWatch& human, SensorsLink& sensors, double object_robot_weight,
+                          double max_person_age_s) {
+  RunSummary s;
+  auto in = std::make_unique<control::ControllerInputs<S>>();
+  auto estimates = std::make_unique<estimation::OwnEstimates<S>>();
+  auto report = std::make_unique<Report<S>>();
+  DriveBus& drives = computer.drives();
+  std::uint64_t streak = 0;
+  std::int64_t t0 = 0;
+  clock.start();
+  while (!g_stop.load(std::memory_order_relaxed) && !sensors.stop_requested() &&
+         (o.cycles == 0 || s.cycles < static_cast<std::uint64_t>(o.cycles))) {
+    const std::int64_t now = clock.wait();
+    human.poll();
+    sensors.poll();
+    drives.receive(t, now);
+    const bool ready = drives.ready();
+    if (ready && s.enabled_at < 0) s.enabled_at = static_cast<long>(s.cycles);
+    std::size_t in_fault = 0;
+    for (std::size_t j = 0; j < drives.joint_count(); ++j)
+      in_fault += drives.master().joint(j).status == can::JointStatus::fault;
+    s.fault_cycles += in_fault > 0;
+    const bool inputs_ready = sensors.has_imu() && sensors.has_start() && human.has_sample();
+    if (s.active_at < 0 && !(ready && inputs_ready && !s.activation_refused)) {
+      (void)drives.send(t, nullptr, now);
+    } else {
+      for (int j = 0; j < S::Robot::n_joints; ++j) {
+        in->q_robot.s(j) = drives.position(static_cast<std::size_t>(j));
+        in->nu_robot(6 + j) = drives.velocity(static_cast<std::size_t>(j));
+      }
+      {
+        const auto& person = human.inputs();
+        in->q_human = person.q_human;
+        in->nu_human = person.nu_human;
+        in->shoe_wrenches = person.shoe_wrenches;
+        in->human_momentum_rate = person.human_momentum_rate;
+        in->human_timestamp = person.human_timestamp;
+      }
+      const RobotSensors& imu = sensors.imu();
+      const std::array<double, 2> fz{imu.foot_normal_force(0), imu.foot_normal_force(1)};
+      if (s.active_at < 0) {
+        t0 = now;
+        in->q_robot.p_IB = sensors.start().p_IB_robot;
+        in->q_object.p_IB = sensors.start().p_IB_object;
+        in->q_object.R_IB = sensors.start().R_IB_object;
+        estimates->reset(*in, imu.R_IB, object_robot_weight);
+        s.active_at = static_cast<long>(s.cycles);
+      }
+      in->time = static_cast<double>(now - t0) * 1e-9;
+      // The person carried forward by the time since their sample reached the loop, at most
+      // the scenario's age limit (older samples are counted stale).
+      const double person_age =
+          std::min(static_cast<double>(human.cycles_since_new()) * clock.period_ns() * 1e-9, max_person_age_s);
+      estimates->update(imu.R_IB, imu.omega_B, fz, person_age, *in);
+      const CycleResult r = computer.step(Phase::run, now, *in, t);
+      if (!computer.active()) {
+        s.activation_refused = true;
+        s.active_at = -1;
+      } else {
+        ++s.ticks;
+        const bool ok = r.tick == control::TickStatus::ok;
+        s.failed_ticks += !ok;
+        streak = ok ? 0 : streak + 1;
+        if (streak > s.longest_failure_streak) s.longest_failure_streak = streak;
+        const auto tick_ns = static_cast<std::int64_t>(computer.outputs().timings.total_ns);
+        if (tick_ns > s.tick_max_ns) s.tick_max_ns = tick_ns;
+        report->from_outputs(computer.outputs());
+        report->out.status = r.tick;
+        report->drive_conditions = r.drive_conditions;
+        report->drives_in_fault = r.drives_in_fault;
+        sensors.send_report(*report, s.cycles, now);
+      }
+    }
+    events.collect(drives, s.cycles);
+    const std::int64_t work = platform::PeriodicClock::now_ns() - now;
+    if (work > s.work_max_ns) s.work_max_ns = work;
+    ++s.cycles;
+  }
+  return s;
+}
+
+void report(const Options& o, const RunSummary& s, const platform::ClockStatistics& c, const EventLogger& events,
+            const SensorsLink& sensors, double period_s) {
+  std::cout << "ergolift-rt run --clock realtime: " << s.cycles << " cycles of " << period_s * 1e3 << " ms over "
+            << o.can << "; drives " << (s.enabled_at >= 0 ? "enabled at cycle " + std::to_string(s.enabled_at) : std::string("not all enabled"))
+            << "; controller " << (s.active_at >= 0 ? "active from cycle " + std::to_string(s.active_at) : std::string(s.activation_refused ? "refused to activate" : "never active"))
+            << ", " << s.ticks << " ticks, " << s.failed_ticks << " failed (longest streak " << s.longest_failure_streak
+            << "), longest tick " << static_cast<double>(s.tick_max_ns) / 1e3 << " us; " << s.fault_cycles
+            << " cycles with a drive in fault\n"
+            << "  overruns " << c.overruns << " (" << c.missed_deadlines << " deadlines missed); wake-up latency p50 "
+            << c.wake_up.quantile_us(0.5) << " us, p99 " << c.wake_up.quantile_us(0.99) << " us, max "
+            << static_cast<double>(c.wake_up.max_ns()) / 1e3 << " us; longest cycle " << static_cast<double>(s.work_max_ns) / 1e3
+            << " us; " << events.dropped() << " events dropped\n"
+            << "  robot sensors: " << sensors.imu_samples() << " IMU samples, " << sensors.rejected()
+            << " datagrams rejected, " << sensors.reports_dropped() << " reports dropped\n";
+}
+
 }  // namespace
 
 int run_realtime(const Options& o) {
@@ -194,7 +261,7 @@ int run_realtime(const Options& o) {
   auto computer = std::make_unique<Computer>();
   platform::DrivesConfig drives;
   LoopSettings loop;
-  if (!configure(o, o.references, *computer, drives, &loop)) return 1;
+  if (!configure(o, o.references, *computer, drives, &loop, &monotonic_ns)) return 1;
   const double period_s = loop.period_s;
   std::unique_ptr<platform::Transport> transport = open_transport(o, drives);
   if (!transport) return 1;
@@ -217,6 +284,21 @@ int run_realtime(const Options& o) {
     }
     human.emplace(*box, loop.human_state_max_age_s, shoes);
   }
+  // The robot's own sensors (--sensors): with them the controller runs, without them the
+  // drives are held at zero torque (bring-up).
+  std::unique_ptr<SensorsLink> sensors;
+  if (!o.sensors.empty() && o.human != "dds") {
+    std::cerr << "ergolift-rt run: --sensors runs the controller, which needs the person's state: add --human dds\n";
+    return 2;
+  }
+  if (!o.sensors.empty()) {
+    std::string error;
+    sensors = SensorsLink::open(o.sensors, error);
+    if (!sensors) {
+      std::cerr << "error: " << error << "\n";
+      return 1;
+    }
+  }
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
 
@@ -224,6 +306,20 @@ int run_realtime(const Options& o) {
   // After the logger thread exists: the loop thread alone takes the FIFO priority and the CPU.
   if (!acquire(o)) return 1;
   platform::PeriodicClock clock(static_cast<std::int64_t>(period_s * 1e9 + 0.5));
+  if (sensors) {
+    const RunSummary s = run_controller(o, *computer, *transport, clock, events, *human, *sensors,
+                                        loop.object_estimate_robot_weight, loop.human_state_max_age_s);
+    events.finish();
+    report(o, s, clock.statistics(), events, *sensors, period_s);
+    if (human) human->report(std::cout, *reader);
+    if (s.active_at < 0) {
+      std::cerr << "error: the controller " << (s.activation_refused ? "refused to activate on the estimated scene" : "never became active")
+                << (s.enabled_at < 0 ? " (the drives did not all enable)" : sensors->has_imu() ? "" : " (no IMU sample on --sensors)")
+                << "\n";
+      return 1;
+    }
+    return 0;
+  }
   const HoldSummary s = hold_drives(o, computer->drives(), *transport, clock, events, human ? &*human : nullptr);
   events.finish();
   report(o, s, clock.statistics(), events, period_s);

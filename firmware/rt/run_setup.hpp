@@ -41,6 +41,7 @@ struct Options {
 struct LoopSettings {
   double period_s = 0.0;
   double human_state_max_age_s = 0.0;
+  double object_estimate_robot_weight = 0.5;
 };
 
 inline constexpr const char* kRunUsage =
@@ -49,11 +50,14 @@ inline constexpr const char* kRunUsage =
     "       ergolift-rt run --can replay:DIR [--parameters FILE] [--record FILE] [--torque-tolerance N]\n"
     "       ergolift-rt run --clock realtime --can socketcan[:IFACE,...|:BUS=IFACE,...]|udp:LOCAL:PEER\n"
     "                       --references FILE [--parameters FILE] [--cycles N] [--priority P] [--cpu C]\n"
-    "                       [--require-rt] [--human none|dds]\n"
+    "                       [--require-rt] [--human none|dds] [--sensors udp:LOCAL:PEER]\n"
     "--clock lockstep (the default) follows the simulator's clock or a trace's; --clock realtime runs\n"
     "on the robot computer's own clock at the scenario's period (SCHED_FIFO priority P, memory\n"
     "locked, pinned to CPU C; --require-rt makes each one refused an error) and holds the drives\n"
     "enabled at zero torque (bring-up: the robot on its gantry), reporting overruns and wake-up latency;\n"
+    "with --sensors (the base IMU and the feet's forces, and the start's localization, from\n"
+    "`ergolift sim --realtime` or the robot's sensor bridge) the controller runs on its own estimates\n"
+    "of the base and the box and reports each tick back;\n"
     "--human dds takes the person's state from `ergolift stream` over DDS (CYCLONEDDS_URI) into each cycle\n"
     "and reports its age, sequence gaps and the cycles on a state older than human_state_max_age.\n";
 
@@ -110,7 +114,8 @@ inline bool parse_run_options(int argc, char** argv, Options& o) {
 // The compiled-in drives and controller parameters (over which the parameters file, if
 // any), with the given reference postures. False after one line on stderr.
 inline bool configure(const Options& o, const std::string& references, Computer& computer,
-                      platform::DrivesConfig& drives, LoopSettings* loop = nullptr) {
+                      platform::DrivesConfig& drives, LoopSettings* loop = nullptr,
+                      control::ClockFunction clock = nullptr) {
   try {
     const scenario::ParameterSet set =
         o.parameters.empty() ? config::generated_parameters<S>()
@@ -125,10 +130,11 @@ inline bool configure(const Options& o, const std::string& references, Computer&
       if (!(loop->human_state_max_age_s > 0.0))
         throw InputError(source + ": human_state_max_age: must be positive, got " +
                          std::to_string(loop->human_state_max_age_s));
+      loop->object_estimate_robot_weight = set.at("object_estimate_robot_weight").at(0);
     }
     drives = platform::drives_config(ERGOLIFT_RT_DRIVES_TYPE::table);
     std::string error;
-    if (!computer.configure(drives, parameters, error)) {
+    if (!computer.configure(drives, parameters, error, clock)) {
       std::cerr << "error: " << error << "\n";
       return false;
     }

@@ -8,6 +8,16 @@
 //     come from the drives;
 //   report (robot computer -> simulator): what the tick decided, for the simulator's measures.
 //
+// On the robot computer's own clock (`ergolift-rt run --clock realtime`, `ergolift sim
+// --realtime`) nothing is in lockstep and the sensors are only what the robot's own sensors
+// measure; the person's state comes over DDS and the base and the box are estimated:
+//   imu (simulator -> robot computer, every simulated period): the base IMU's orientation
+//     and angular velocity and the feet's measured normal forces (visit_imu);
+//   start (simulator -> robot computer, until the controller runs): where the robot's base
+//     and the box are at the start in the world frame (visit_start) — the localization a
+//     lab does once, by placing the robot and the box at marked spots;
+//   report (robot computer -> simulator, every cycle the controller ran): as above.
+//
 // Both are flat arrays of doubles whose layout the visit_* functions below fix for a
 // generated scenario S; the same layout names the columns of a trace's cycles.csv
 // (trace.hpp). A datagram is the 32-byte header below and the values, little-endian:
@@ -34,7 +44,7 @@
 
 namespace ergolift::rt {
 
-enum class MessageKind : std::uint8_t { sensors = 1, report = 2 };
+enum class MessageKind : std::uint8_t { sensors = 1, report = 2, imu = 3, start = 4 };
 // hold: the simulated world waits for the robot computer (its drives are being enabled);
 // run: the world runs and the controller ticks; stop: the run is over.
 enum class Phase : std::uint8_t { hold = 0, run = 1, stop = 2 };
@@ -93,6 +103,36 @@ void visit_report(Report& r, F&& f) {
   f("wrenches", r.out.wrenches.data(), Sizes::n_wrench);
   f("tau_robot", r.out.tau_robot.data(), Sizes::nj_robot);
 }
+
+// What the robot's own sensors measure each period (MessageKind::imu).
+struct RobotSensors {
+  Eigen::Matrix3d R_IB = Eigen::Matrix3d::Identity();  // the base IMU's orientation
+  Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();   // its angular velocity, base frame
+  Eigen::Vector2d foot_normal_force = Eigen::Vector2d::Zero();  // robot feet, contacts' order
+};
+template <class F>
+void visit_imu(RobotSensors& m, F&& f) {
+  f("imu.R_IB", m.R_IB.data(), 9);
+  f("imu.omega_B", m.omega_B.data(), 3);
+  f("feet.normal_force", m.foot_normal_force.data(), 2);
+}
+inline constexpr int kImuValues = 14;
+
+// The start's localization (MessageKind::start).
+struct StartPoses {
+  Eigen::Vector3d p_IB_robot = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_IB_robot = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p_IB_object = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_IB_object = Eigen::Matrix3d::Identity();
+};
+template <class F>
+void visit_start(StartPoses& m, F&& f) {
+  f("robot.p_IB", m.p_IB_robot.data(), 3);
+  f("robot.R_IB", m.R_IB_robot.data(), 9);
+  f("object.p_IB", m.p_IB_object.data(), 3);
+  f("object.R_IB", m.R_IB_object.data(), 9);
+}
+inline constexpr int kStartValues = 24;
 
 // The report's statuses as numbers beside the outputs they describe.
 template <class S>
@@ -210,7 +250,8 @@ inline bool decode_message(const std::uint8_t* in, std::size_t size, MessageHead
   h.now_ns = static_cast<std::int64_t>(can::get_u32(in + 16) | (std::uint64_t{can::get_u32(in + 20)} << 32));
   h.can_frames = can::get_u32(in + 24);
   h.n_values = can::get_u32(in + 28);
-  if ((h.kind != MessageKind::sensors && h.kind != MessageKind::report) || in[6] > 2 ||
+  if (in[5] < static_cast<std::uint8_t>(MessageKind::sensors) || in[5] > static_cast<std::uint8_t>(MessageKind::start) ||
+      in[6] > 2 ||
       h.n_values > max_values || size != kMessageHeaderBytes + 8 * std::size_t{h.n_values})
     return false;
   for (std::uint32_t i = 0; i < h.n_values; ++i) {
