@@ -45,7 +45,8 @@ constexpr const char* kUsage =
     "                    [--human-heights LOW,HIGH]\n"
     "                    [--robot-elbow-margin RAD] [--reference-postures N]\n"
     "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
-    "                    [--drives none|memory|udp:LOCAL:PEER [--sensors udp:LOCAL:PEER]]\n"
+    "                    [--drives none|memory|udp:LOCAL:PEER [--sensors udp:LOCAL:PEER]\n"
+    "                     [--realtime [--human none|state|suit] [--human-rate HZ]]]\n"
     "                    [--base truth|estimate [--imu-noise RAD,RAD_S]] [--box truth|estimate]\n"
     "                    [--record-trace DIR] [--log-every N] [--no-plots]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
@@ -55,6 +56,12 @@ constexpr const char* kUsage =
     "  drawn by gnuplot (default DIR: sim_out). --json prints\n"
     "  the report on stdout. The person holds the box's handles, squatting as low as that\n"
     "  takes; --human-heights makes them stand with their hands at those heights instead.\n"
+    "  --realtime paces the world at wall-clock time for `ergolift-rt run --clock realtime`\n"
+    "  (the drives answering on the tunnel as CiA 402 drives do, the base IMU and the feet's\n"
+    "  forces on --sensors; the robot computer estimates its base and the box itself), and\n"
+    "  --human publishes the person over DDS at --human-rate (default 100 Hz): their true\n"
+    "  state as `ergolift stream` does (state), or what the suit and shoes measure (suit: ROS 2\n"
+    "  sensor_msgs/Imu and geometry_msgs/WrenchStamped, for `ergolift stream --input dds`).\n"
     "  Exit status 1\n"
     "  when the lift fails (robot falls, box drops, QP fails persistently), 2 on bad input\n"
     "  or when the plots cannot be made.\n";
@@ -173,6 +180,16 @@ bool read_run_option(Arguments& args, SimOptions& opt) {
       throw ergolift::InputError("--base: '" + opt.base + "' is truth or estimate");
   } else if (a == "--sensors") {
     opt.sensors = args.value();
+  } else if (a == "--realtime") {
+    opt.realtime = true;
+  } else if (a == "--human") {
+    opt.human = args.value();
+    if (opt.human != "none" && opt.human != "state" && opt.human != "suit")
+      throw ergolift::InputError("--human: '" + opt.human + "' is none, state or suit");
+  } else if (a == "--human-rate") {
+    opt.human_rate = args.number(args.value());
+    if (!(opt.human_rate >= 1.0 && opt.human_rate <= 1000.0))
+      throw ergolift::InputError("--human-rate: must be between 1 and 1000 Hz");
   } else if (a == "--record-trace") {
     opt.trace_dir = args.value();
   } else if (a == "--log-every") {
@@ -235,6 +252,11 @@ CommandLine read_command_line(int argc, char** argv) {
   if (cl.opt.scenario.empty()) throw ergolift::InputError("--scenario: no scenario file given");
   if (cl.opt.drives.rfind("udp:", 0) == 0 && cl.opt.sensors.empty())
     throw ergolift::InputError("--drives udp: needs --sensors udp:LOCAL:PEER");
+  if (cl.opt.realtime && cl.opt.drives.rfind("udp:", 0) != 0)
+    throw ergolift::InputError("--realtime: the robot computer runs on its own clock in another process: "
+                               "needs --drives udp:LOCAL:PEER --sensors udp:LOCAL:PEER");
+  if (cl.opt.human != "none" && !cl.opt.realtime)
+    throw ergolift::InputError("--human " + cl.opt.human + ": the person goes over DDS to a robot computer on its own clock: needs --realtime");
   return cl;
 }
 
@@ -280,6 +302,12 @@ std::string report_json(const SimReport& r) {
     << num(r.robot_hand_height[1]) << "], \"human_hand_height\": [" << num(r.human_hand_height[0])
     << ", " << num(r.human_hand_height[1]) << "]},\n"
     << "  \"advancement_gain\": " << num(r.advancement_gain) << ",\n";
+  if (r.realtime)
+    o << "  \"realtime\": {\"periods\": " << r.realtime_periods << ", \"overruns\": " << r.realtime_overruns
+      << ", \"missed_deadlines\": " << r.realtime_missed_deadlines
+      << ", \"periods_without_report\": " << r.realtime_periods_without_report
+      << ", \"wake_up_p99_us\": " << num(r.realtime_wake_up_p99_us) << ", \"wake_up_max_us\": " << num(r.realtime_wake_up_max_us)
+      << ", \"person_samples\": " << r.person_samples << "},\n";
   if (r.base == "estimate")
     o << "  \"base_estimate\": {\"position_error_max\": " << num(r.base_position_error_max)
       << ", \"velocity_error_max\": " << num(r.base_velocity_error_max)
@@ -333,6 +361,12 @@ std::string report_summary(const SimReport& r) {
       r.human_torque_reduction >= 0.0 ? "less" : "MORE");
   add("  controller compute per tick p50 %.3f ms, p99 %.3f ms; %d failed QP ticks\n", r.tick_ms_p50,
       r.tick_ms_p99, r.qp_failed_ticks);
+  if (r.realtime)
+    add("  on wall-clock time: %llu periods, %llu overruns (%llu deadlines missed), wake-up p99 %.0f us, max %.0f us; "
+        "%llu periods without a report from the robot computer; %llu person samples published\n",
+        static_cast<unsigned long long>(r.realtime_periods), static_cast<unsigned long long>(r.realtime_overruns),
+        static_cast<unsigned long long>(r.realtime_missed_deadlines), r.realtime_wake_up_p99_us, r.realtime_wake_up_max_us,
+        static_cast<unsigned long long>(r.realtime_periods_without_report), static_cast<unsigned long long>(r.person_samples));
   if (r.base == "estimate")
     add("  robot base estimated from the IMU and the stance foot: error max %.2f mm, %.2f mm/s, %.2g rad; %ld stance switches\n",
         1e3 * r.base_position_error_max, 1e3 * r.base_velocity_error_max, r.base_orientation_error_max,

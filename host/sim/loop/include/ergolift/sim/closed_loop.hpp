@@ -10,6 +10,7 @@
 //   person_driver.hpp         the person's motion, hands and inverse dynamics at every tick
 //   closed_loop_stepper.hpp   one control period of the world, the drives and the controller
 //   sensor_model.hpp          the controller's inputs from the world and the person (noise)
+//   person_broadcast.hpp      --realtime --human: the person over DDS to the robot computer
 //   closed_loop_measures.hpp  the log samples, the failures and the report
 #include <chrono>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "ergolift/sim/closed_loop_measures.hpp"
 #include "ergolift/sim/closed_loop_setup.hpp"
 #include "ergolift/sim/closed_loop_stepper.hpp"
+#include "ergolift/sim/person_broadcast.hpp"
 #include "ergolift/sim/person_driver.hpp"
 #include "ergolift/sim/reference_sources.hpp"
 #include "ergolift/sim/sensor_model.hpp"
@@ -61,6 +63,10 @@ struct ClosedLoop {
     write_robot_references<S>(opt.references_out, postures);
     stepper.connect_drives(opt, postures, params);
 
+    std::unique_ptr<PersonBroadcast<S>> broadcast;
+    if (opt.human != "none") broadcast = std::make_unique<PersonBroadcast<S>>(opt.human, opt.human_rate, dt);
+    if (broadcast) stepper.on_held_period([&] { broadcast->offer(person.tick(), 0.0); });
+
     auto in = std::make_unique<control::ControllerInputs<S>>();
     auto out = std::make_unique<control::ControllerOutputs<S>>();
     SensorModel<S> sensors(opt, setup.scenario.parameters.at("object_estimate_robot_weight").at(0));
@@ -72,6 +78,7 @@ struct ClosedLoop {
       const auto& at_t = person.drive(stepper.world(), t);
       sensors.read(stepper.world(), at_t, t, *in);
       measured.joint_limits(*in, t);
+      if (broadcast) broadcast->offer(at_t, t);
       const auto period = stepper.step(k, *in, *out);
       if (!measured.controller_status(period.status, period.tick_ms, t)) break;
       // Measures of the state the step started from.
@@ -83,6 +90,17 @@ struct ClosedLoop {
     stepper.finish(measured.report().ticks);
     SimReport report = measured.finish(wall0);
     sensors.fill(report);
+    if (const auto* link = stepper.realtime()) {
+      report.realtime = true;
+      const auto& c = link->clock_statistics();
+      report.realtime_periods = link->statistics().periods;
+      report.realtime_overruns = c.overruns;
+      report.realtime_missed_deadlines = c.missed_deadlines;
+      report.realtime_periods_without_report = link->statistics().periods_without_report;
+      report.realtime_wake_up_p99_us = c.wake_up.quantile_us(0.99);
+      report.realtime_wake_up_max_us = static_cast<double>(c.wake_up.max_ns()) * 1e-3;
+    }
+    if (broadcast) report.person_samples = broadcast->published();
     return report;
   }
 };

@@ -2,10 +2,13 @@
 // The stepper of the closed loop (closed_loop.hpp): one control period of the world
 // (world.hpp), the robot's drives and the controller. The controller runs in this process
 // on the world's joints, or on the robot computer behind its CAN stack
-// (robot_computer_link.hpp, `--drives memory|udp`), whose drives apply the torques.
+// (robot_computer_link.hpp, `--drives memory|udp`), whose drives apply the torques, or,
+// with `--realtime`, on a robot computer on its own clock (realtime_robot_link.hpp), the
+// world paced at wall-clock time.
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -15,6 +18,7 @@
 
 #include "ergolift/platform/drives_config.hpp"
 #include "ergolift/sim/closed_loop_setup.hpp"
+#include "ergolift/sim/realtime_robot_link.hpp"
 #include "ergolift/sim/robot_computer_link.hpp"
 #include "ergolift/sim/simulation.hpp"
 #include "ergolift/sim/world.hpp"
@@ -62,6 +66,13 @@ class ClosedLoopStepper {
                                 "change it in the scenario for --drives udp");
     const platform::DrivesConfigResult drives = platform::load_drives_config(opt.scenario);
     if (!drives.ok) throw ergolift::InputError(drives.error);
+    if (opt.realtime) {
+      if (opt.drives == "memory")
+        throw ergolift::InputError("--realtime: the robot computer runs in another process: use --drives udp:LOCAL:PEER");
+      realtime_ = std::make_unique<RealtimeRobotLink<S>>(opt.drives, opt.sensors, drives.config, period_ns_);
+      start_timeout_s_ = opt.robot_computer_startup_ms * 1e-3;
+      return;
+    }
     RobotComputerLinkOptions lo;
     lo.drives = opt.drives;
     lo.sensors = opt.sensors;
@@ -76,6 +87,7 @@ class ClosedLoopStepper {
   // Control period k on `in`: the controller's tick, its torques to the motors and one world
   // step. A controller that stops (invalid input, not active) leaves the world unstepped.
   Period step(int k, const Inputs& in, Outputs& out) {
+    if (realtime_) return step_realtime(k, in, out);
     // The robot computer's drives are enabled with the world held at its start.
     if (k == 0 && link_) link_->enable(in, can_time0_ns_, period_ns_);
     const std::int64_t now_ns = can_time0_ns_ + k * period_ns_;
@@ -101,9 +113,35 @@ class ClosedLoopStepper {
   // Tells the robot computer that the run ended after `ticks` periods.
   void finish(int ticks) {
     if (link_) link_->finish(can_time0_ns_ + ticks * period_ns_);
+    if (realtime_) realtime_->stop();
   }
 
+  // --realtime: what runs once per period while the world is held for the robot computer.
+  void on_held_period(std::function<void()> f) { held_ = std::move(f); }
+  [[nodiscard]] const RealtimeRobotLink<S>* realtime() const noexcept { return realtime_.get(); }
+
  private:
+  // A period on wall-clock time: the world held at its start until the robot computer's
+  // controller runs, then the newest report and the drives' latched torques each period.
+  Period step_realtime(int k, const Inputs& in, Outputs& out) {
+    const Eigen::VectorXd s = in.q_robot.s;
+    const Eigen::VectorXd s_dot = in.nu_robot.template tail<S::Robot::n_joints>();
+    if (k == 0) {
+      rt::StartPoses start;
+      Eigen::VectorXd s_world, nu;
+      world_.robot_state(start.p_IB_robot, start.R_IB_robot, s_world, nu);
+      world_.object_state(start.p_IB_object, start.R_IB_object, nu);
+      realtime_->enable(world_, s, start, held_, start_timeout_s_);
+    }
+    const control::TickStatus status = realtime_->cycle(world_, s, s_dot, out);
+    out.status = status;
+    Eigen::VectorXd applied(S::Robot::n_joints);
+    for (int j = 0; j < applied.size(); ++j) applied(j) = realtime_->applied_torque(static_cast<std::size_t>(j));
+    world_.set_robot_torques(applied);
+    world_.step();
+    return {status, static_cast<double>(out.timings.total_ns) * 1e-6};
+  }
+
   static WorldOptions world_options(const SimOptions& opt, double dt) {
     WorldOptions wopt;
     wopt.timestep = dt;
@@ -114,6 +152,9 @@ class ClosedLoopStepper {
   World world_;
   std::unique_ptr<control::CollaborativeController<S>> controller_;
   std::unique_ptr<RobotComputerLink<S>> link_;
+  std::unique_ptr<RealtimeRobotLink<S>> realtime_;
+  std::function<void()> held_;
+  double start_timeout_s_ = 60.0;
   std::int64_t period_ns_;
   std::int64_t can_time0_ns_ = 0;  // advanced by the drives' enabling
 };

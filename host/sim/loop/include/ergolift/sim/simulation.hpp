@@ -20,6 +20,7 @@
 // same motion carrying the whole box: each hand holds half the box's weight (static
 // estimate, the box's acceleration is neglected).
 #include <functional>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,15 @@ struct SimOptions {
   // UDP tunnel and the other sensors over `sensors` (robot_computer_link.hpp).
   std::string drives = "none";
   std::string sensors;              // udp:LOCAL:PEER, with drives udp
+  // With drives udp: the world paced at wall-clock time for `ergolift-rt run --clock
+  // realtime` on its own clock, which estimates its base and the box itself and takes the
+  // person's state over DDS (realtime_robot_link.hpp).
+  bool realtime = false;
+  // With realtime: the person's state over DDS ("state": the true state as `ergolift stream`
+  // publishes it; "suit": what the suit and the shoes measure, for `ergolift stream --input
+  // dds`), at human_rate (person_broadcast.hpp).
+  std::string human = "none";
+  double human_rate = 100.0;  // Hz
   // The robot's floating base the controller sees: "truth" (the world's) or "estimate"
   // (estimation::BaseEstimator on an ideal IMU, the joints and the feet's measured normal
   // forces, as the robot computer would estimate it; sensor_model.hpp).
@@ -199,6 +209,12 @@ struct SimReport {
   double box_estimate_position_error_max = 0.0;     // m
   double box_estimate_orientation_error_max = 0.0;  // rad
   double box_estimate_yaw_error_max = 0.0;          // rad, about the world's z
+  // With SimOptions::realtime: the world's pacing and the robot computer's reports.
+  bool realtime = false;
+  std::uint64_t realtime_periods = 0, realtime_overruns = 0, realtime_missed_deadlines = 0;
+  std::uint64_t realtime_periods_without_report = 0;
+  double realtime_wake_up_p99_us = 0.0, realtime_wake_up_max_us = 0.0;
+  std::uint64_t person_samples = 0;  // published over DDS (--human)
 };
 
 // Runs the paper scenario. Throws ergolift::InputError / std::runtime_error on bad input.
