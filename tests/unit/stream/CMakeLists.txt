@@ -1,6 +1,6 @@
 # Human-state stream tests: the lock-free hand-off and the tick-side monitor; DDS between
 # processes on loopback (ergolift-stream publishing, the robot-side reader here); rejection
-# of out-of-range samples; the command line's errors.
+# of out-of-range samples; the command line's errors; the suit's frames put back together.
 # The robot-side reader (added here if firmware/platform has not added it).
 if(NOT TARGET ergolift_platform_dds)
   add_subdirectory(${PROJECT_SOURCE_DIR}/firmware/platform/dds ${PROJECT_BINARY_DIR}/firmware/platform/dds)
@@ -19,3 +19,9 @@ target_compile_definitions(test_stream_dds PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
 add_dependencies(test_stream_dds ergolift-stream)
 # DDS tests share the loopback domain: run them one at a time.
 gtest_discover_tests(test_stream_dds PROPERTIES RUN_SERIAL TRUE)
+
+# The suit's frames put back together from their topics (no DDS).
+add_executable(test_stream_suit_assembler suit_frame_assembler_test.cpp)
+target_link_libraries(test_stream_suit_assembler PRIVATE ergolift_suit_dds GTest::gtest_main)
+gtest_discover_tests(test_stream_suit_assembler)
+
