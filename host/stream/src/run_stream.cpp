@@ -1,6 +1,10 @@
 #include "ergolift/stream/run_stream.hpp"
 
+#include <algorithm>
+#include <array>
+#include <atomic>
 #include <chrono>
+#include <signal.h>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,8 +22,11 @@
 #include "ergolift/input_error.hpp"
 #include "ergolift/perception/mvnx.hpp"
 #include "ergolift/perception/recording.hpp"
+#include "ergolift/perception/suit_layout.hpp"
 #include "ergolift/perception/synthetic.hpp"
 #include "ergolift/stream/human_state_publisher.hpp"
+#include "ergolift/stream/suit_subscriber.hpp"
+#include "ergolift/stream/suit_topics.hpp"
 
 namespace ergolift::stream {
 namespace {
@@ -34,6 +41,9 @@ struct Arguments {
   double duration = 10.0;
   int wait_readers = 0;
   double wait_timeout = 10.0;
+  double idle_timeout = 2.0;
+  bool idle_timeout_set = false;
+  bool duration_set = false;
   bool quiet = false;
   bool ros_topics = true;
   bool noise = false;
@@ -61,7 +71,14 @@ Arguments parse(int argc, char** argv) {
     if (o == "--input") a.input = value();
     else if (o == "--rate") a.rate = positive(o, value());
     else if (o == "--count") a.count = static_cast<long>(positive(o, value()));
-    else if (o == "--duration") a.duration = positive(o, value());
+    else if (o == "--duration") {
+      a.duration = positive(o, value());
+      a.duration_set = true;
+    }
+    else if (o == "--idle-timeout") {
+      a.idle_timeout = positive(o, value());
+      a.idle_timeout_set = true;
+    }
     else if (o == "--wait-readers") a.wait_readers = static_cast<int>(positive(o, value()));
     else if (o == "--wait-timeout") a.wait_timeout = positive(o, value());
     else if (o == "--quiet") a.quiet = true;
@@ -77,7 +94,15 @@ Arguments parse(int argc, char** argv) {
     else if (o == "--write-recording") a.write_recording = value();
     else throw InputError("ergolift stream: unknown option '" + o + "'");
   }
-  if (a.input.empty()) throw InputError("ergolift stream: --input FILE|mvnx:FILE|synthetic is required");
+  if (a.input.empty()) throw InputError("ergolift stream: --input FILE|mvnx:FILE|synthetic|dds is required");
+  if ((a.noise || !a.dropouts.empty()) && a.input != "synthetic")
+    throw InputError("ergolift stream: --noise and --dropout apply to --input synthetic only");
+  if (a.input == "dds") {
+    if (!a.write_recording.empty()) throw InputError("ergolift stream: --write-recording does not apply to --input dds");
+    if (a.duration_set) throw InputError("ergolift stream: --duration does not apply to --input dds (use --count or --idle-timeout)");
+  } else if (a.idle_timeout_set) {
+    throw InputError("ergolift stream: --idle-timeout applies to --input dds only");
+  }
   return a;
 }
 
@@ -92,9 +117,7 @@ const std::vector<std::pair<std::string, std::string>> kMvnSegments = {
 
 perception::Recording load(const Arguments& a) {
   if (a.input == "synthetic") {
-    std::vector<std::string> sensors;
-    for (const auto& name : Human::frame_names)
-      if (name.size() > 4 && name.substr(name.size() - 4) == "_imu") sensors.emplace_back(name);
+    const std::vector<std::string> sensors = perception::imu_frames<Human>();
     rbd::Configuration<Human> q0;
     q0.p_IB = {0.0, 0.0, 1.0};
     perception::SyntheticHuman<Human> human(perception::SyntheticHuman<Human>::default_motion(1), q0,
@@ -112,8 +135,7 @@ perception::Recording load(const Arguments& a) {
     }
     s.noise.seed = a.seed;
     s.dropouts = a.dropouts;
-    return human.record(sensors, {{"l_shoe", "l_shoe_front_ft", "l_shoe_rear_ft"},
-                                  {"r_shoe", "r_shoe_front_ft", "r_shoe_rear_ft"}}, s);
+    return human.record(sensors, perception::default_shoe_channels(), s);
   }
   if (a.input.rfind("mvnx:", 0) == 0) {
     const std::string path = a.input.substr(5);
@@ -129,9 +151,168 @@ perception::Recording load(const Arguments& a) {
   return perception::read_recording(a.input);
 }
 
+PublisherOptions publisher_options(const Arguments& a, double period_s) {
+  PublisherOptions options;
+  options.period_s = period_s;
+  options.ros_topics = a.ros_topics;
+  for (const auto& n : Human::joint_names) options.joint_names.emplace_back(n);
+  return options;
+}
+
+bool wait_for_state_readers(const Arguments& a, HumanStatePublisher& publisher) {
+  if (a.wait_readers > 0 && !publisher.wait_for_readers(a.wait_readers, a.wait_timeout)) {
+    std::fprintf(stderr, "ergolift stream: no reader of %s within %.1f s\n", msg::kHumanStateTopic, a.wait_timeout);
+    return false;
+  }
+  return true;
+}
+
+// Latencies in 1 us bins up to 100 ms (and one bin beyond): percentiles of a run of any
+// length in fixed memory.
+class LatencyHistogram {
+ public:
+  void add(std::int64_t ns) {
+    const std::int64_t us = std::max<std::int64_t>(0, ns / 1000);
+    ++bins_[static_cast<std::size_t>(std::min<std::int64_t>(us, kBins - 1))];
+    ++n_;
+    max_us_ = std::max(max_us_, static_cast<double>(ns) / 1e3);
+  }
+  [[nodiscard]] std::uint64_t count() const noexcept { return n_; }
+  [[nodiscard]] double max_us() const noexcept { return max_us_; }
+  // Upper edge of the bin holding the p-quantile (us).
+  [[nodiscard]] double quantile_us(double p) const {
+    const auto rank = static_cast<std::uint64_t>(std::ceil(p * static_cast<double>(n_)));
+    std::uint64_t seen = 0;
+    for (std::size_t b = 0; b < bins_.size(); ++b)
+      if ((seen += bins_[b]) >= std::max<std::uint64_t>(rank, 1)) return static_cast<double>(b + 1);
+    return max_us_;
+  }
+
+ private:
+  static constexpr std::int64_t kBins = 100001;
+  std::vector<std::uint64_t> bins_ = std::vector<std::uint64_t>(kBins, 0);
+  std::uint64_t n_ = 0;
+  double max_us_ = 0.0;
+};
+
+volatile sig_atomic_t g_stop = 0;
+extern "C" void request_stop(int) { g_stop = 1; }
+
+// SIGINT and SIGTERM end a live run normally (the summary is printed, exit 0) while it runs.
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    g_stop = 0;
+    struct sigaction sa {};
+    sa.sa_handler = request_stop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~StopOnSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+// --input dds: the suit's and the shoes' samples as they arrive (suit_subscriber.hpp), each
+// frame estimated and published as soon as it is complete.
+int run_dds(const Arguments& a) {
+  perception::Recording header;
+  header.sensor_frames = perception::imu_frames<Human>();
+  header.shoes = perception::default_shoe_channels();
+  const std::string source = "dds";
+  auto estimator = std::make_unique<perception::HumanEstimator<Human>>(header, perception::HumanEstimatorSettings{}, source);
+  const double period_s = 1.0 / (a.rate > 0.0 ? a.rate : 100.0);
+  HumanStatePublisher publisher(publisher_options(a, period_s));
+  StopOnSignals signals;
+  if (!wait_for_state_readers(a, publisher)) return 1;
+  SuitSubscriberOptions so;
+  so.period_s = period_s;
+  SuitSubscriber suit(header.sensor_frames, header.shoes, so);
+
+  using clock = std::chrono::steady_clock;
+  const auto seconds_since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+  const auto start = clock::now();
+  auto last_frame = start;
+  bool started = false, stamps_realtime = false;
+  const char* stop_reason = "stopped";
+  msg::HumanState state;
+  std::uint64_t sequence = 0, frames = 0, write_failures = 0, skipped = 0, restarts = 0;
+  LatencyHistogram from_write, from_stamp;
+  AssembledFrame f;
+  for (;;) {
+    if (g_stop) {
+      stop_reason = "stopped by a signal";
+      break;
+    }
+    if (a.count > 0 && static_cast<long>(sequence) >= a.count) {
+      stop_reason = "count reached";
+      break;
+    }
+    // Short waits, so that a signal is seen within 50 ms; a frame wakes the wait at once.
+    if (!suit.next(f, 0.05)) {
+      if (!started && seconds_since(start) > a.wait_timeout) {
+        std::fprintf(stderr, "ergolift stream: no suit data on %s within %.1f s\n",
+                     suit_imu_topic(header.sensor_frames.front()).c_str(), a.wait_timeout);
+        return 1;
+      }
+      if (started && seconds_since(last_frame) > a.idle_timeout) {
+        stop_reason = "no suit data for the idle timeout";
+        break;
+      }
+      continue;
+    }
+    if (!started) stamps_realtime = std::abs(f.stamp_ns - realtime_ns()) < 60'000'000'000LL;
+    started = true;
+    last_frame = clock::now();
+    ++frames;
+    if (f.new_run) {
+      // The publisher's time started again: a new person to estimate from a standing start.
+      estimator = std::make_unique<perception::HumanEstimator<Human>>(header, perception::HumanEstimatorSettings{}, source);
+      ++restarts;
+    }
+    if (!estimator->step(f.frame, state)) {
+      ++skipped;
+      continue;
+    }
+    state.sequence_number = ++sequence;
+    if (!publisher.publish(state)) ++write_failures;
+    from_write.add(state.publish_stamp_ns - f.last_write_ns);
+    if (stamps_realtime) from_stamp.add(state.publish_stamp_ns - f.stamp_ns);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  if (!a.quiet) {
+    const SuitSubscriberStatistics st = suit.statistics();
+    std::fprintf(stderr, "ergolift stream: published %llu samples of %llu frames from %s (%s): %llu incomplete, "
+                 "%llu skipped, %llu late samples",
+                 static_cast<unsigned long long>(sequence), static_cast<unsigned long long>(frames), source.c_str(),
+                 stop_reason, static_cast<unsigned long long>(st.frames.incomplete),
+                 static_cast<unsigned long long>(skipped), static_cast<unsigned long long>(st.frames.late));
+    if (st.no_orientation) std::fprintf(stderr, ", %llu IMU samples without orientation", static_cast<unsigned long long>(st.no_orientation));
+    if (restarts) std::fprintf(stderr, ", %llu publisher restarts", static_cast<unsigned long long>(restarts));
+    if (write_failures) std::fprintf(stderr, ", %llu writes failed", static_cast<unsigned long long>(write_failures));
+    std::fprintf(stderr, "\n");
+    const auto print = [](const char* what, const LatencyHistogram& h) {
+      if (h.count() == 0) return;
+      std::fprintf(stderr, "ergolift stream: %s: median %.0f us, p99 %.0f us, max %.0f us\n", what, h.quantile_us(0.5),
+                   h.quantile_us(0.99), h.max_us());
+    };
+    print("latency from the suit's last write of a frame to its state's publication", from_write);
+    print("latency from the suit's stamp to the state's publication", from_stamp);
+    const auto& d = estimator->diagnostics();
+    if (d.total() > 0) std::fprintf(stderr, "%s", d.summary().c_str());
+  }
+  return write_failures ? 1 : 0;
+}
+
 int run(const Arguments& a) {
-  if ((a.noise || !a.dropouts.empty()) && a.input != "synthetic")
-    throw InputError("ergolift stream: --noise and --dropout apply to --input synthetic only");
+  if (a.input == "dds") return run_dds(a);
   perception::Recording rec = load(a);
   const std::string source = a.input;
   if (!a.write_recording.empty()) {
@@ -141,17 +322,11 @@ int run(const Arguments& a) {
   }
   auto estimator = std::make_unique<perception::HumanEstimator<Human>>(rec, perception::HumanEstimatorSettings{}, source);
 
-  PublisherOptions options;
-  options.period_s = a.rate > 0.0 ? 1.0 / a.rate
-                     : rec.frames.size() > 1 ? (rec.frames.back().t - rec.frames.front().t) / (rec.frames.size() - 1)
-                                             : 0.01;
-  options.ros_topics = a.ros_topics;
-  for (const auto& n : Human::joint_names) options.joint_names.emplace_back(n);
-  HumanStatePublisher publisher(options);
-  if (a.wait_readers > 0 && !publisher.wait_for_readers(a.wait_readers, a.wait_timeout)) {
-    std::fprintf(stderr, "ergolift stream: no reader of %s within %.1f s\n", msg::kHumanStateTopic, a.wait_timeout);
-    return 1;
-  }
+  const double period_s = a.rate > 0.0 ? 1.0 / a.rate
+                         : rec.frames.size() > 1 ? (rec.frames.back().t - rec.frames.front().t) / (rec.frames.size() - 1)
+                                                 : 0.01;
+  HumanStatePublisher publisher(publisher_options(a, period_s));
+  if (!wait_for_state_readers(a, publisher)) return 1;
 
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
@@ -188,9 +363,13 @@ int run_stream(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
     if (std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--help") == 0) {
       std::printf(
-          "usage: ergolift stream --input FILE|mvnx:FILE|synthetic [--rate HZ] [--count N] "
+          "usage: ergolift stream --input FILE|mvnx:FILE|synthetic|dds [--rate HZ] [--count N] "
           "[--duration S] [--noise] [--seed N] [--dropout START,DURATION] [--write-recording FILE] "
-          "[--wait-readers N] [--wait-timeout S] [--loop-only] [--quiet]\n");
+          "[--wait-readers N] [--wait-timeout S] [--idle-timeout S] [--loop-only] [--quiet]\n"
+          "  --input dds: the suit's sensor_msgs/Imu on rt/suit/<sensor_frame>/imu and the shoes'\n"
+          "  geometry_msgs/WrenchStamped on rt/shoes/<ft_frame>/wrench, live (--rate: the suit's rate,\n"
+          "  default 100 Hz; --wait-timeout: for the first sample; --idle-timeout: stop after this\n"
+          "  long without data, default 2 s)\n");
       return 0;
     }
   try {
