@@ -61,11 +61,12 @@ struct ClosedLoop {
     init.X_I_human_hand = person.tick().X_I_hands;
     ClosedLoopStepper<S> stepper(setup, params, init);
     write_robot_references<S>(opt.references_out, postures);
-    stepper.connect_drives(opt, postures, params);
-
+    // The person's DDS threads exist before the world's thread takes its real-time priority.
     std::unique_ptr<PersonBroadcast<S>> broadcast;
     if (opt.human != "none") broadcast = std::make_unique<PersonBroadcast<S>>(opt.human, opt.human_rate, dt);
-    if (broadcast) stepper.on_held_period([&] { broadcast->offer(person.tick(), 0.0); });
+    stepper.connect_drives(opt, postures, params);
+
+    if (broadcast) stepper.on_held_period([&] { broadcast->offer(person.tick(), 0.0, true); });
 
     auto in = std::make_unique<control::ControllerInputs<S>>();
     auto out = std::make_unique<control::ControllerOutputs<S>>();

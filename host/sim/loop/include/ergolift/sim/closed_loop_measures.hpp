@@ -205,7 +205,9 @@ class ClosedLoopMeasures {
     for (int a = 0; a < 3; ++a) {
       smp.p_object[a] = in.q_object.p_IB(a);
       smp.p_object_des[a] = out.p_object_des(a);
-      smp.error[a] = out.object_position_error(a);
+      // On its own clock the robot computer's error is against its own estimate of the box,
+      // which the simulator does not see: the world's box against its desired position.
+      smp.error[a] = opt_.realtime ? in.q_object.p_IB(a) - out.p_object_des(a) : out.object_position_error(a);
       rep_.position_error[a].max = std::max(rep_.position_error[a].max, std::abs(smp.error[a]));
       sum_e2_[a] += smp.error[a] * smp.error[a];
     }

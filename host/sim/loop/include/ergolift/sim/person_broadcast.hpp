@@ -4,8 +4,12 @@
 // scenario S.
 //   state  the person's true state as `ergolift stream` publishes it (msg::HumanState on
 //          rt/ergolift/human_state): an ideal suit and estimator, for comparisons;
-//   suit   what the suit and the shoes would measure on the person (suit_broadcast.hpp),
-//          for `ergolift stream --input dds` to estimate the state from.
+//   suit   what the suit and the shoes would measure on the person
+//          (perception::SuitMeasurement: each IMU's orientation, angular velocity and
+//          specific force, each shoe's force-torque sensors), as ROS 2 sensor_msgs/Imu and
+//          geometry_msgs/WrenchStamped (stream::SuitPublisher), for `ergolift stream
+//          --input dds` to estimate the state from.
+// Stamps run on while the world is held at its start, as a suit's clock would.
 // The simulator's world frame is the suit's: the robot computer registers the two at the
 // grasp (estimation::OwnEstimates).
 #include <algorithm>
@@ -20,7 +24,10 @@
 #include "ergolift/msg/human_state.hpp"
 #include "ergolift/rbd/center_of_mass.hpp"
 #include "ergolift/sim/person_driver.hpp"
+#include "ergolift/perception/suit_layout.hpp"
+#include "ergolift/perception/suit_measurement.hpp"
 #include "ergolift/stream/human_state_publisher.hpp"
+#include "ergolift/stream/suit_publisher.hpp"
 
 namespace ergolift::sim {
 
@@ -79,11 +86,28 @@ class PersonBroadcast {
  public:
   using Human = typename S::Human;
 
-  // `mode`: state (suit: suit_broadcast.hpp). Throws std::runtime_error (DDS) or
-  // std::invalid_argument (the person has no shoe frames).
+  // `mode`: state or suit. Throws std::runtime_error (DDS) or std::invalid_argument (the
+  // person has no shoe or sensor frames).
   PersonBroadcast(const std::string& mode, double rate_hz, double dt)
-      : period_s_(1.0 / rate_hz), every_(std::max(1L, std::lround(1.0 / (rate_hz * dt)))) {
-    if (mode != "state") throw std::invalid_argument("--human: '" + mode + "' is none, state or suit");
+      : period_s_(1.0 / rate_hz), dt_(dt), every_(std::max(1L, std::lround(1.0 / (rate_hz * dt)))) {
+    if (mode != "state" && mode != "suit") throw std::invalid_argument("--human: '" + mode + "' is none, state or suit");
+    ws_ = std::make_unique<rbd::Workspace<Human>>();
+    if (mode == "suit") {
+      suit_ = std::make_unique<perception::SuitMeasurement<Human>>(perception::imu_frames<Human>(),
+                                                                   perception::default_shoe_channels());
+      suit_publisher_ = std::make_unique<stream::SuitPublisher>(suit_->header());
+      const int l = rbd::frame_index<Human>("l_sole"), r = rbd::frame_index<Human>("r_sole");
+      int foot = 0;
+      for (const auto& c : S::contacts) {
+        if (c.agent != control::Agent::human || c.kind != control::ContactKind::foot) continue;
+        if (c.frame == l) left_foot_ = foot;
+        if (c.frame == r) right_foot_ = foot;
+        ++foot;
+      }
+      if (left_foot_ < 0 || right_foot_ < 0)
+        throw std::invalid_argument("--human suit: the scenario's person has no foot contacts on l_sole and r_sole");
+      return;
+    }
     if (!control::find_shoe_frames<S>(control::kDefaultShoeFrames, shoes_))
       throw std::invalid_argument("--human state: the scenario's person has no shoe force-torque frames");
     stream::PublisherOptions options;
@@ -91,16 +115,27 @@ class PersonBroadcast {
     options.ros_topics = false;
     for (const auto& n : Human::joint_names) options.joint_names.emplace_back(n);
     publisher_ = std::make_unique<stream::HumanStatePublisher>(options);
-    ws_ = std::make_unique<rbd::Workspace<Human>>();
   }
 
-  // Called every period of the world (held or running), the person at simulated time t;
-  // publishes every rate's period. Returns false when a write failed.
-  bool offer(const typename PersonDriver<S>::Tick& person, double t) {
+  // Called every period of the world, the person at simulated time t (`held`: the world
+  // is held at its start); publishes every rate's period. Returns false when a write failed.
+  bool offer(const typename PersonDriver<S>::Tick& person, double t, bool held = false) {
+    if (held) held_s_ += dt_;
     if (calls_++ % every_ != 0) return true;
-    msg::HumanState x = human_state_message<S>(person, shoes_, *ws_, t);
-    x.sequence_number = ++published_;
-    const bool ok = publisher_->publish(x);
+    const double stamp = held_s_ + t;
+    bool ok = false;
+    if (suit_) {
+      const auto& w = person.w_feet;
+      const perception::RecordingFrame frame =
+          suit_->measure(stamp, person.state.q, person.state.nu, person.nu_dot, w.template segment<6>(6 * left_foot_),
+                         w.template segment<6>(6 * right_foot_));
+      ok = suit_publisher_->publish(frame);
+    } else {
+      msg::HumanState x = human_state_message<S>(person, shoes_, *ws_, stamp);
+      x.sequence_number = published_ + 1;
+      ok = publisher_->publish(x);
+    }
+    ++published_;
     failures_ += !ok;
     return ok;
   }
@@ -109,8 +144,12 @@ class PersonBroadcast {
   [[nodiscard]] std::uint64_t failures() const noexcept { return failures_; }
 
  private:
-  double period_s_;
+  double period_s_, dt_;
+  double held_s_ = 0.0;  // time the world was held
   control::ShoeFrames shoes_;
+  std::unique_ptr<perception::SuitMeasurement<Human>> suit_;
+  std::unique_ptr<stream::SuitPublisher> suit_publisher_;
+  int left_foot_ = -1, right_foot_ = -1;  // among the person's foot contacts
   std::unique_ptr<stream::HumanStatePublisher> publisher_;
   std::unique_ptr<rbd::Workspace<Human>> ws_;
   long every_;  // periods of the world per sample

@@ -62,6 +62,7 @@ class PersonDriver {
   // What the driver found at one tick.
   struct Tick {
     State state;
+    rbd::Velocity<Human> nu_dot = rbd::Velocity<Human>::Zero();
     std::vector<Eigen::Isometry3d> X_I_hands;  // the hand frames, in S::contacts order
     Eigen::VectorXd w_feet;                    // 6 per foot contact, in S::contacts order
     Vector6d momentum_rate;                    // of the centroidal momentum
@@ -99,6 +100,7 @@ class PersonDriver {
     const State prev = state_at(t - h_fd_);
     const State next = state_at(t + h_fd_);
     const rbd::Velocity<Human> nu_dot = (next.nu - prev.nu) / (2 * h_fd_);
+    k.nu_dot = nu_dot;
     update(next);
     const Vector6d L_next = rbd::centroidal_momentum<Human>(ws_, next.nu);
     update(prev);

@@ -14,6 +14,7 @@
 // socket, the newest kept, for the simulator's measures. The person reaches the robot
 // computer over DDS, not here.
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -23,6 +24,7 @@
 #include <Eigen/Core>
 
 #include "ergolift/platform/periodic_clock.hpp"
+#include "ergolift/platform/realtime_setup.hpp"
 #include "ergolift/platform/udp_socket.hpp"
 #include "ergolift/platform/udp_tunnel.hpp"
 #include "ergolift/rt/cycle_messages.hpp"
@@ -61,6 +63,13 @@ class RealtimeRobotLink {
     tunnel_ = platform::UdpTunnel::open(ts, error);
     if (tunnel_) socket_ = platform::UdpSocket::open("127.0.0.1", s_local, s_peer, error);
     if (!tunnel_ || !socket_) throw std::runtime_error(error);
+    // The world's thread answers within the period like a drive: SCHED_FIFO below the robot
+    // computer's loop where the machine permits it (refused: one warning, the run goes on).
+    platform::RealtimeRequest request;
+    request.fifo_priority = 70;
+    request.lock_memory = false;
+    for (const auto& line : platform::acquire_realtime(request).refused)
+      std::fprintf(stderr, "ergolift sim --realtime: warning: %s\n", line.c_str());
     datagram_.resize(rt::kMaxMessageBytes<S> + 1);
     values_.resize(static_cast<std::size_t>(std::max(rt::kSensorValues<S>, rt::kReportValues<S>)));
     report_ = std::make_unique<rt::Report<S>>();
