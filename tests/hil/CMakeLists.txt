@@ -29,3 +29,15 @@ target_compile_definitions(hil_cross_process_test PRIVATE ${ERGOLIFT_TEST_DEFINI
   ERGOLIFT_RT_BIN="$<TARGET_FILE:ergolift-rt>")
 add_dependencies(hil_cross_process_test ergolift-rt)
 gtest_discover_tests(hil_cross_process_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The whole pipeline on its own clocks across processes: the simulator at wall-clock time
+# with the suit over DDS, ergolift stream estimating the person from it, ergolift-rt on its
+# own estimates. Serial: it needs the machine's two cores to itself to keep its periods.
+add_executable(hil_realtime_lift_test realtime_lift_test.cpp)
+target_link_libraries(hil_realtime_lift_test PRIVATE ergolift_rt ergolift_msg_dds GTest::gtest_main)
+target_compile_definitions(hil_realtime_lift_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
+  ERGOLIFT_RT_BIN="$<TARGET_FILE:ergolift-rt>"
+  ERGOLIFT_STREAM_BIN="$<TARGET_FILE:ergolift-stream>"
+  ERGOLIFT_SIM_BIN="$<TARGET_FILE:ergolift-sim>")
+add_dependencies(hil_realtime_lift_test ergolift-rt ergolift-stream ergolift-sim)
+gtest_discover_tests(hil_realtime_lift_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 200 RUN_SERIAL TRUE)
