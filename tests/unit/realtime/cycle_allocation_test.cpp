@@ -1,8 +1,9 @@
 // What the robot computer's cycle does besides the controller's tick, 10^5 times with the
 // heap counted: the person's state taken through the DDS reader's seqlock hand-off while a
-// writer thread publishes into it and turned into the controller's inputs, the base and box
-// estimates, the events pushed into the
-// telemetry queue a logger thread drains, and the clock's histogram. No allocation.
+// writer thread publishes into it and turned into the controller's inputs, the robot's own
+// estimates (estimation::OwnEstimates: the base, the person carried forward and registered to
+// the world, the box), the events pushed into the telemetry queue a logger thread drains, and
+// the clock's histogram. No allocation.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -10,8 +11,7 @@
 #include <thread>
 
 #include "ergolift/control/human_inputs.hpp"
-#include "ergolift/estimation/base_estimator.hpp"
-#include "ergolift/estimation/object_estimator.hpp"
+#include "ergolift/estimation/own_estimates.hpp"
 #include "ergolift/gen/paper/scenario.hpp"
 #include "ergolift/handoff/spsc_queue.hpp"
 #include "ergolift/platform/dds/human_state_reader.hpp"
@@ -33,14 +33,12 @@ TEST(RobotComputerCycle, TheHandOffTheEstimatorsAndTheTelemetryQueueAllocateNoth
   platform::dds::HumanStateBox box;
   platform::dds::HumanStateMonitor monitor(box, 50'000'000);
   auto queue = std::make_unique<handoff::SpscQueue<Event, 1024>>();
-  auto base = std::make_unique<estimation::BaseEstimator<S>>();
-  auto object = std::make_unique<estimation::ObjectEstimator<S>>();
-  rbd::Configuration<S::Robot> q_robot;
-  rbd::Configuration<S::Human> q_human;
-  q_robot.p_IB = {-0.5, 0.0, 0.6};
-  q_human.p_IB = {0.5, 0.0, 0.9};
-  base->reset(q_robot);
-  object->reset(q_robot, q_human, {0.0, 0.0, 0.5}, Eigen::Matrix3d::Identity(), 0.5);
+  auto estimates = std::make_unique<estimation::OwnEstimates<S>>();
+  auto start = std::make_unique<control::ControllerInputs<S>>();
+  start->q_robot.p_IB = {-0.5, 0.0, 0.6};
+  start->q_human.p_IB = {0.5, 0.0, 0.9};
+  start->q_object.p_IB = {0.0, 0.0, 0.5};
+  estimates->reset(*start, Eigen::Matrix3d::Identity(), 0.5);
   std::atomic<bool> done{false};
   // Writer: a sample every 10 µs or so; reader side: the logger draining the queue.
   std::thread writer([&] {
@@ -63,9 +61,6 @@ TEST(RobotComputerCycle, TheHandOffTheEstimatorsAndTheTelemetryQueueAllocateNoth
     }
   });
   platform::LatencyHistogram<10'000> ages;
-  rbd::Velocity<S::Robot> nu_robot = rbd::Velocity<S::Robot>::Zero();
-  rbd::Velocity<S::Human> nu_human = rbd::Velocity<S::Human>::Zero();
-  Eigen::Matrix<double, S::Robot::n_joints, 1> s = Eigen::Matrix<double, S::Robot::n_joints, 1>::Zero();
   std::uint64_t seen = 0, converted = 0;
   control::ShoeFrames shoes;
   ASSERT_TRUE(control::find_shoe_frames<S>(control::kDefaultShoeFrames, shoes));
@@ -77,10 +72,9 @@ TEST(RobotComputerCycle, TheHandOffTheEstimatorsAndTheTelemetryQueueAllocateNoth
     seen += v.is_new;
     if (v.is_new) converted += control::human_inputs<S>(v.state, shoes, *ws_human, *inputs) == control::HumanInputStatus::ok;
     ages.add(v.age_ns);
-    s(0) = 0.1 * std::sin(1e-3 * k);
-    base->update(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), s, s * 0.0, {300.0, 300.0});
-    q_robot.s = s;
-    object->update(q_robot, nu_robot, q_human, nu_human);
+    inputs->q_robot.s(0) = 0.1 * std::sin(1e-3 * k);
+    inputs->nu_human.setConstant(1e-3);
+    estimates->update(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), {300.0, 300.0}, 1e-3 * (k % 10), *inputs);
     (void)queue->push({static_cast<std::uint64_t>(k), 1u});
   }
   const auto allocations = counter.allocations();
