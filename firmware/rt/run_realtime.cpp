@@ -88,6 +88,20 @@ bool acquire(const Options& o) {
   return grant.ok;
 }
 
+bool any_drive_in_fault(const DriveBus& drives) noexcept {
+  for (std::size_t j = 0; j < drives.joint_count(); ++j)
+    if (drives.master().joint(j).status == can::JointStatus::fault) return true;
+  return false;
+}
+
+// The summary's clock line, for every stage.
+void print_clock(std::ostream& out, const platform::ClockStatistics& c, std::int64_t work_max_ns, const EventLogger& events) {
+  out << "  overruns " << c.overruns << " (" << c.missed_deadlines << " deadlines missed); wake-up latency p50 "
+      << c.wake_up.quantile_us(0.5) << " us, p99 " << c.wake_up.quantile_us(0.99) << " us, max "
+      << static_cast<double>(c.wake_up.max_ns()) / 1e3 << " us; longest cycle " << static_cast<double>(work_max_ns) / 1e3
+      << " us; " << events.dropped() << " events dropped\n";
+}
+
 struct HoldSummary {
   std::uint64_t cycles = 0;
   long enabled_at = -1;        // the first cycle with every drive enabled and fresh
@@ -109,10 +123,7 @@ HoldSummary hold_drives(const Options& o, DriveBus& drives, platform::Transport&
     const bool ready = drives.ready();
     if (ready && s.enabled_at < 0) s.enabled_at = static_cast<long>(s.cycles);
     s.not_ready_after_enable += !ready && s.enabled_at >= 0;
-    std::size_t in_fault = 0;
-    for (std::size_t j = 0; j < drives.joint_count(); ++j)
-      in_fault += drives.master().joint(j).status == can::JointStatus::fault;
-    s.fault_cycles += in_fault > 0;
+    s.fault_cycles += any_drive_in_fault(drives);
     (void)drives.send(t, nullptr, now);
     events.collect(drives, s.cycles);
     const std::int64_t work = platform::PeriodicClock::now_ns() - now;
@@ -130,11 +141,8 @@ void report(const Options& o, const HoldSummary& s, const platform::ClockStatist
     std::cout << "enabled at cycle " << s.enabled_at << " (" << s.not_ready_after_enable << " cycles not ready since)";
   else
     std::cout << "not all enabled";
-  std::cout << ", " << s.fault_cycles << " cycles with a drive in fault\n"
-            << "  overruns " << c.overruns << " (" << c.missed_deadlines << " deadlines missed); wake-up latency p50 "
-            << c.wake_up.quantile_us(0.5) << " us, p99 " << c.wake_up.quantile_us(0.99) << " us, max "
-            << static_cast<double>(c.wake_up.max_ns()) / 1e3 << " us; longest cycle " << static_cast<double>(s.work_max_ns) / 1e3
-            << " us; " << events.dropped() << " events dropped\n";
+  std::cout << ", " << s.fault_cycles << " cycles with a drive in fault\n";
+  print_clock(std::cout, c, s.work_max_ns, events);
 }
 
 
@@ -172,10 +180,7 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
     drives.receive(t, now);
     const bool ready = drives.ready();
     if (ready && s.enabled_at < 0) s.enabled_at = static_cast<long>(s.cycles);
-    std::size_t in_fault = 0;
-    for (std::size_t j = 0; j < drives.joint_count(); ++j)
-      in_fault += drives.master().joint(j).status == can::JointStatus::fault;
-    s.fault_cycles += in_fault > 0;
+    s.fault_cycles += any_drive_in_fault(drives);
     const bool inputs_ready = sensors.has_imu() && sensors.has_start() && human.has_sample();
     if (s.active_at < 0 && !(ready && inputs_ready && !s.activation_refused)) {
       (void)drives.send(t, nullptr, now);
@@ -242,12 +247,9 @@ void report(const Options& o, const RunSummary& s, const platform::ClockStatisti
             << "; controller " << (s.active_at >= 0 ? "active from cycle " + std::to_string(s.active_at) : std::string(s.activation_refused ? "refused to activate" : "never active"))
             << ", " << s.ticks << " ticks, " << s.failed_ticks << " failed (longest streak " << s.longest_failure_streak
             << "), longest tick " << static_cast<double>(s.tick_max_ns) / 1e3 << " us; " << s.fault_cycles
-            << " cycles with a drive in fault\n"
-            << "  overruns " << c.overruns << " (" << c.missed_deadlines << " deadlines missed); wake-up latency p50 "
-            << c.wake_up.quantile_us(0.5) << " us, p99 " << c.wake_up.quantile_us(0.99) << " us, max "
-            << static_cast<double>(c.wake_up.max_ns()) / 1e3 << " us; longest cycle " << static_cast<double>(s.work_max_ns) / 1e3
-            << " us; " << events.dropped() << " events dropped\n"
-            << "  robot sensors: " << sensors.imu_samples() << " IMU samples, " << sensors.rejected()
+            << " cycles with a drive in fault\n";
+  print_clock(std::cout, c, s.work_max_ns, events);
+  std::cout << "  robot sensors: " << sensors.imu_samples() << " IMU samples, " << sensors.rejected()
             << " datagrams rejected, " << sensors.reports_dropped() << " reports dropped\n";
 }
 
