@@ -39,7 +39,7 @@ class HumanWatch {
       ++samples_;
       const control::HumanInputStatus status = control::human_inputs<S>(v.state, shoes_, *ws_, *inputs_);
       wrong_joints_ += status == control::HumanInputStatus::joint_count;
-      usable_ = usable_ || status != control::HumanInputStatus::joint_count;
+      usable_ += status != control::HumanInputStatus::joint_count;
       without_shoes_ += status == control::HumanInputStatus::no_shoes;
       arrival_age_.add(v.age_ns);
     }
@@ -47,7 +47,9 @@ class HumanWatch {
   }
 
   // A sample of the scenario's person has reached a cycle.
-  [[nodiscard]] bool has_sample() const noexcept { return usable_; }
+  [[nodiscard]] bool has_sample() const noexcept { return usable_ > 0; }
+  // Samples of the scenario's person that reached a cycle.
+  [[nodiscard]] std::uint64_t usable_samples() const noexcept { return usable_; }
   // The person's part of the inputs (q_human, nu_human, shoe_wrenches, human_momentum_rate,
   // human_timestamp): the newest sample's.
   [[nodiscard]] const control::ControllerInputs<S>& inputs() const noexcept { return *inputs_; }
@@ -76,7 +78,7 @@ class HumanWatch {
   control::ShoeFrames shoes_;
   std::unique_ptr<control::ControllerInputs<S>> inputs_;  // the person's part: the newest sample's
   std::unique_ptr<rbd::Workspace<typename S::Human>> ws_;
-  bool usable_ = false;
+  std::uint64_t usable_ = 0;
   std::uint64_t cycles_since_new_ = 0;
   std::uint64_t samples_ = 0, wrong_joints_ = 0, without_shoes_ = 0, stale_cycles_ = 0, cycles_without_ = 0;
   // Publisher to the first cycle that sees the sample: 10 µs buckets, to 10 ms.

@@ -42,6 +42,7 @@ struct LoopSettings {
   double period_s = 0.0;
   double human_state_max_age_s = 0.0;
   double object_estimate_robot_weight = 0.5;
+  double human_state_time_constant_s = 0.02;
 };
 
 inline constexpr const char* kRunUsage =
@@ -131,6 +132,10 @@ inline bool configure(const Options& o, const std::string& references, Computer&
         throw InputError(source + ": human_state_max_age: must be positive, got " +
                          std::to_string(loop->human_state_max_age_s));
       loop->object_estimate_robot_weight = set.at("object_estimate_robot_weight").at(0);
+      loop->human_state_time_constant_s = set.at("human_state_time_constant").at(0);
+      if (!(loop->human_state_time_constant_s >= 0.0))
+        throw InputError(source + ": human_state_time_constant: must be zero or positive, got " +
+                         std::to_string(loop->human_state_time_constant_s));
     }
     drives = platform::drives_config(ERGOLIFT_RT_DRIVES_TYPE::table);
     std::string error;

@@ -1,6 +1,7 @@
 // OwnEstimates: the person's state in the suit's frame lands in the world frame at the same
 // place wherever the suit's origin is (the grasp registers it); between samples the person
-// is carried forward along their velocity for the sample's age; the base starts at the
+// is carried forward along their velocity for the sample's age, and a new sample that
+// disagrees is followed over the time constant, not in one step; the base starts at the
 // localized start and the box at its start pose.
 #include <gtest/gtest.h>
 
@@ -64,6 +65,32 @@ TEST(OwnEstimates, CarriesThePersonForwardAlongTheirVelocityForTheSamplesAge) {
   EXPECT_NEAR(in->q_human.s(3), sample->q_human.s(3) + age * 0.3, 1e-12);
   const Eigen::Matrix3d R_expected = Eigen::AngleAxisd(age * 0.5, Eigen::Vector3d::UnitZ()) * sample->q_human.R_IB;
   EXPECT_LT((in->q_human.R_IB - R_expected).norm(), 1e-12);
+}
+
+TEST(OwnEstimates, FollowsANewSampleOverTheTimeConstantNotInOneStep) {
+  constexpr double period = 1e-3, tau = 0.02;
+  auto estimates = std::make_unique<estimation::OwnEstimates<S>>();
+  auto start = scene();
+  estimates->reset(*start, start->q_robot.R_IB, 0.5, period, tau);
+  auto in = scene();
+  estimates->update(in->q_robot.R_IB, Eigen::Vector3d::Zero(), {300.0, 300.0}, 0.0, *in);
+  const Eigen::Vector3d p0 = in->q_human.p_IB;
+  const double s0 = in->q_human.s(3);
+  // A sample 1 cm and 0.01 rad away from where the person was, the person at rest.
+  double distance = 0.01;
+  for (int k = 1; k <= 100; ++k) {
+    auto sample = scene();
+    sample->q_human.p_IB.x() += 0.01;
+    sample->q_human.s(3) += 0.01;
+    estimates->update(sample->q_robot.R_IB, Eigen::Vector3d::Zero(), {300.0, 300.0}, 0.0, *sample);
+    const double remaining = 0.01 - (sample->q_human.p_IB.x() - p0.x());
+    EXPECT_NEAR(remaining, 0.01 * std::pow(1.0 - period / tau, k), 1e-12) << k;
+    EXPECT_LT(remaining, distance) << k;  // always closer, never past it
+    EXPECT_GT(remaining, 0.0) << k;
+    EXPECT_NEAR(sample->q_human.s(3) - s0, 0.01 - remaining, 1e-12) << k;
+    distance = remaining;
+  }
+  EXPECT_LT(distance, 0.01 * 0.01);  // five time constants: within 1 %
 }
 
 }  // namespace

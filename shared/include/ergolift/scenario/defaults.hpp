@@ -67,6 +67,12 @@ inline constexpr std::array<double, 1> planner_torque_weight_human{10};
 // The oldest person's state (publisher to tick, s) a robot-computer cycle counts as fresh:
 // five periods of ergolift stream's 100 Hz; older samples are counted as stale ticks.
 inline constexpr std::array<double, 1> human_state_max_age{0.05};
+// The time constant (s) over which the robot computer's person follows each new sample
+// (estimation/own_estimates.hpp): between the suit's samples the person is carried along
+// their velocity, and a new sample corrects that over this time instead of in one step,
+// which the advancement's gain on the person's hands turns into a force spike. Two of the
+// stream's 100 Hz periods; 0 steps to each sample.
+inline constexpr std::array<double, 1> human_state_time_constant{0.02};
 // The robot's hands' weight in the box's estimate from the hands that hold it, against the
 // person's (estimation/object_estimator.hpp). The paper estimated the box from the person's
 // kinematics alone (0) and names that as the cause of its worst axis, yaw; the robot's
@@ -89,7 +95,7 @@ constexpr Parameter parameter(std::string_view name, const std::array<double, N>
   return {name, values.data(), static_cast<int>(N), any_size};
 }
 
-inline constexpr std::array<Parameter, 19> parameters{{
+inline constexpr std::array<Parameter, 20> parameters{{
     parameter("control_period", control_period),
     parameter("robot_momentum_gain", robot_momentum_gain),
     parameter("object_pose_kp", object_pose_kp),
@@ -108,6 +114,7 @@ inline constexpr std::array<Parameter, 19> parameters{{
     parameter("planner_torque_weight_robot", planner_torque_weight_robot),
     parameter("planner_torque_weight_human", planner_torque_weight_human),
     parameter("human_state_max_age", human_state_max_age),
+    parameter("human_state_time_constant", human_state_time_constant),
     parameter("object_estimate_robot_weight", object_estimate_robot_weight),
 }};
 
