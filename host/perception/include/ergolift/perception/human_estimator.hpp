@@ -60,13 +60,18 @@ class HumanEstimator {
     n_shoes_ = static_cast<int>(header.shoes.size());
   }
 
-  // Processes one frame; returns false if it was skipped (its time does not advance).
+  // Processes one frame; returns false if it was skipped (its time does not advance), as
+  // every frame before the first with all its sensors is.
   // `state` receives the estimate (sequence numbers and publish stamps are the caller's).
   bool step(RecordingFrame& f, msg::HumanState& state) {
     const std::string where = source_ + ":" + std::to_string(f.source_line);
     if (!check_frame(f, last_t_, recording_, where, diagnostics_, settings_.checks)) return false;
     bool degraded = false;
     for (const auto& s : f.imus) degraded |= !s.valid;
+    // The start needs every sensor: a segment guessed at the standing start anchors its
+    // contact where the guess put it (a live suit's first frames may lack the sensors whose
+    // topics matched last).
+    if (!initialized_ && degraded) return false;
     update_contacts(f);
     if (!initialized_) {
       initialize(f);
