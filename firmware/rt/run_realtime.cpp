@@ -146,12 +146,16 @@ void report(const Options& o, const HoldSummary& s, const platform::ClockStatist
 }
 
 
+// A quarter of a second of the stream's 100 Hz.
+constexpr std::uint64_t kPersonSamplesBeforeStart = 25;
+
 struct RunSummary {
   std::uint64_t cycles = 0;
   long enabled_at = -1, active_at = -1;  // drives enabled; the controller's first tick
   std::uint64_t ticks = 0, failed_ticks = 0, longest_failure_streak = 0;
   std::uint64_t fault_cycles = 0;
   std::int64_t work_max_ns = 0, tick_max_ns = 0;
+  std::uint64_t clamped_ticks = 0;  // ticks with a torque clamped to its effort limit
   bool activation_refused = false;
 };
 
@@ -162,8 +166,7 @@ struct RunSummary {
 // sample); then the estimators start there, the controller activates and ticks every cycle.
 // Allocation-free after the first cycle.
 RunSummary run_controller(const Options& o, Computer& computer, platform::Transport& t, platform::PeriodicClock& clock,
-                          EventLogger& events, HumanWatch& human, SensorsLink& sensors, double object_robot_weight,
-                          double max_person_age_s) {
+                          EventLogger& events, HumanWatch& human, SensorsLink& sensors, const LoopSettings& loop) {
   RunSummary s;
   auto in = std::make_unique<control::ControllerInputs<S>>();
   auto estimates = std::make_unique<estimation::OwnEstimates<S>>();
@@ -181,7 +184,11 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
     const bool ready = drives.ready();
     if (ready && s.enabled_at < 0) s.enabled_at = static_cast<long>(s.cycles);
     s.fault_cycles += any_drive_in_fault(drives);
-    const bool inputs_ready = sensors.has_imu() && sensors.has_start() && human.has_sample();
+    // The person's estimate must have settled before the grasp registers the suit's frame
+    // to the world: the stream's first estimates start from a standing guess and converge
+    // over its first frames.
+    const bool inputs_ready =
+        sensors.has_imu() && sensors.has_start() && human.usable_samples() >= kPersonSamplesBeforeStart;
     if (s.active_at < 0 && !(ready && inputs_ready && !s.activation_refused)) {
       (void)drives.send(t, nullptr, now);
     } else {
@@ -204,14 +211,15 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
         in->q_robot.p_IB = sensors.start().p_IB_robot;
         in->q_object.p_IB = sensors.start().p_IB_object;
         in->q_object.R_IB = sensors.start().R_IB_object;
-        estimates->reset(*in, imu.R_IB, object_robot_weight);
+        estimates->reset(*in, imu.R_IB, loop.object_estimate_robot_weight, static_cast<double>(clock.period_ns()) * 1e-9,
+                         loop.human_state_time_constant_s);
         s.active_at = static_cast<long>(s.cycles);
       }
       in->time = static_cast<double>(now - t0) * 1e-9;
       // The person carried forward by the time since their sample reached the loop, at most
       // the scenario's age limit (older samples are counted stale).
       const double person_age =
-          std::min(static_cast<double>(human.cycles_since_new()) * clock.period_ns() * 1e-9, max_person_age_s);
+          std::min(static_cast<double>(human.cycles_since_new()) * clock.period_ns() * 1e-9, loop.human_state_max_age_s);
       estimates->update(imu.R_IB, imu.omega_B, fz, person_age, *in);
       const CycleResult r = computer.step(Phase::run, now, *in, t);
       if (!computer.active()) {
@@ -229,6 +237,7 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
         report->out.status = r.tick;
         report->drive_conditions = r.drive_conditions;
         report->drives_in_fault = r.drives_in_fault;
+        report->torques_clamped = r.torques_clamped;
         sensors.send_report(*report, s.cycles, now);
       }
     }
@@ -237,6 +246,7 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
     if (work > s.work_max_ns) s.work_max_ns = work;
     ++s.cycles;
   }
+  s.clamped_ticks = computer.clamp().clamped_ticks();
   return s;
 }
 
@@ -246,7 +256,8 @@ void report(const Options& o, const RunSummary& s, const platform::ClockStatisti
             << o.can << "; drives " << (s.enabled_at >= 0 ? "enabled at cycle " + std::to_string(s.enabled_at) : std::string("not all enabled"))
             << "; controller " << (s.active_at >= 0 ? "active from cycle " + std::to_string(s.active_at) : std::string(s.activation_refused ? "refused to activate" : "never active"))
             << ", " << s.ticks << " ticks, " << s.failed_ticks << " failed (longest streak " << s.longest_failure_streak
-            << "), longest tick " << static_cast<double>(s.tick_max_ns) / 1e3 << " us; " << s.fault_cycles
+            << "), longest tick " << static_cast<double>(s.tick_max_ns) / 1e3 << " us, " << s.clamped_ticks
+            << " with a torque clamped to its limit; " << s.fault_cycles
             << " cycles with a drive in fault\n";
   print_clock(std::cout, c, s.work_max_ns, events);
   std::cout << "  robot sensors: " << sensors.imu_samples() << " IMU samples, " << sensors.rejected()
@@ -309,8 +320,7 @@ int run_realtime(const Options& o) {
   if (!acquire(o)) return 1;
   platform::PeriodicClock clock(static_cast<std::int64_t>(period_s * 1e9 + 0.5));
   if (sensors) {
-    const RunSummary s = run_controller(o, *computer, *transport, clock, events, *human, *sensors,
-                                        loop.object_estimate_robot_weight, loop.human_state_max_age_s);
+    const RunSummary s = run_controller(o, *computer, *transport, clock, events, *human, *sensors, loop);
     events.finish();
     report(o, s, clock.statistics(), events, *sensors, period_s);
     if (human) human->report(std::cout, *reader);

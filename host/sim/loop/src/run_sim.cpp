@@ -302,6 +302,7 @@ std::string report_json(const SimReport& r) {
     << num(r.robot_hand_height[1]) << "], \"human_hand_height\": [" << num(r.human_hand_height[0])
     << ", " << num(r.human_hand_height[1]) << "]},\n"
     << "  \"advancement_gain\": " << num(r.advancement_gain) << ",\n";
+  if (r.torque_clamped_ticks > 0) o << "  \"torque_clamped_ticks\": " << r.torque_clamped_ticks << ",\n";
   if (r.realtime)
     o << "  \"realtime\": {\"periods\": " << r.realtime_periods << ", \"overruns\": " << r.realtime_overruns
       << ", \"missed_deadlines\": " << r.realtime_missed_deadlines
@@ -346,6 +347,9 @@ std::string report_summary(const SimReport& r) {
     add("  robot centre of pressure: a foot lost the ground\n");
   add("  robot torques up to %.2f of the drives' limits%s\n", r.torque_ratio_max,
       r.torque_limit_exceeded ? " (EXCEEDED)" : "");
+  if (r.torque_clamped_ticks > 0)
+    add("  robot torques clamped to the drives' limits in %llu ticks\n",
+        static_cast<unsigned long long>(r.torque_clamped_ticks));
   if (r.joint_limit_excess_max > 0.0)
     add("  robot joints up to %.3f rad beyond their position limits (%s at t = %.2f s; no hard stops in the simulation)\n",
         r.joint_limit_excess_max, r.joint_limit_excess_joint.c_str(), r.joint_limit_excess_time);

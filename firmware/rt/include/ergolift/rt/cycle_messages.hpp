@@ -93,6 +93,7 @@ void visit_report(Report& r, F&& f) {
   f("tick_ns", &r.tick_ns, 1);
   f("drive_conditions", &r.drive_conditions, 1);
   f("drives_in_fault", &r.drives_in_fault, 1);
+  f("torques_clamped", &r.torques_clamped, 1);
   f("psi", &r.out.psi, 1);
   f("psi_dot", &r.out.psi_dot, 1);
   f("s_des", r.out.s_des.data(), Sizes::nj_robot);
@@ -139,7 +140,7 @@ template <class S>
 struct Report {
   control::ControllerOutputs<S> out;
   double tick_status = 0.0, qp_status = 0.0, qp_iterations = 0.0, tick_ns = 0.0;
-  double drive_conditions = 0.0, drives_in_fault = 0.0;  // CycleResult's
+  double drive_conditions = 0.0, drives_in_fault = 0.0, torques_clamped = 0.0;  // CycleResult's
 
   void from_outputs(const control::ControllerOutputs<S>& o) {
     out = o;
@@ -164,7 +165,7 @@ inline constexpr int kSensorValues = 56 + control::CoupledSizes<S>::nj_human +
                                      6 * control::CoupledSizes<S>::n_contacts_human;
 template <class S>
 inline constexpr int kReportValues =
-    20 + 2 * control::CoupledSizes<S>::nj_robot + control::CoupledSizes<S>::n_wrench;
+    21 + 2 * control::CoupledSizes<S>::nj_robot + control::CoupledSizes<S>::n_wrench;
 template <class S>
 inline constexpr std::size_t kMaxMessageBytes =
     kMessageHeaderBytes + 8 * static_cast<std::size_t>(std::max(kSensorValues<S>, kReportValues<S>));

@@ -9,7 +9,8 @@
 //     hold: zero torques until every drive is enabled with fresh feedback (then ready,
 //           and nothing is sent: the next cycle, at the same time, is the first run cycle);
 //     run:  the controller ticks on the sensors with the joints from the drives (activated
-//           on the first run cycle), and its torques go out.
+//           on the first run cycle), and its torques go out, each clamped to its drive's
+//           effort limit (safety::TorqueClamp; the clamped joints counted).
 // After configure(), cycle() allocates nothing, throws nothing and takes no lock.
 #include <memory>
 #include <string>
@@ -18,6 +19,7 @@
 #include "ergolift/control/io.hpp"
 #include "ergolift/rt/cycle_messages.hpp"
 #include "ergolift/rt/drive_bus.hpp"
+#include "ergolift/safety/torque_clamp.hpp"
 
 namespace ergolift::rt {
 
@@ -29,6 +31,7 @@ struct CycleResult {
   // many joints are in JointStatus::fault.
   std::uint16_t drive_conditions = 0;
   int drives_in_fault = 0;
+  int torques_clamped = 0;  // joints whose command was clamped to the effort limit this cycle
 };
 
 template <class S>
@@ -91,6 +94,7 @@ class RobotComputer {
       active_ = true;
     }
     r.tick = controller_->tick(*in_, *out_);
+    r.torques_clamped = clamp_.apply(out_->tau_robot);
     r.ready = true;
     r.frames_sent = drives_.send(t, out_->tau_robot.data(), now_ns);
     return r;
@@ -100,12 +104,14 @@ class RobotComputer {
   [[nodiscard]] const Outputs& outputs() const noexcept { return *out_; }
   [[nodiscard]] const Inputs& inputs() const noexcept { return *in_; }  // as the tick saw them
   [[nodiscard]] bool active() const noexcept { return active_; }
+  [[nodiscard]] const safety::TorqueClamp<typename S::Robot>& clamp() const noexcept { return clamp_; }
 
  private:
   DriveBus drives_;
   std::unique_ptr<Controller> controller_;
   std::unique_ptr<Inputs> in_;
   std::unique_ptr<Outputs> out_;
+  safety::TorqueClamp<typename S::Robot> clamp_;
   bool active_ = false;
 };
 

@@ -102,6 +102,7 @@ struct ClosedLoop {
       report.realtime_wake_up_max_us = static_cast<double>(c.wake_up.max_ns()) * 1e-3;
     }
     if (broadcast) report.person_samples = broadcast->published();
+    report.torque_clamped_ticks = stepper.torque_clamped_ticks();
     return report;
   }
 };

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "ergolift/platform/drives_config.hpp"
+#include "ergolift/safety/torque_clamp.hpp"
 #include "ergolift/sim/closed_loop_setup.hpp"
 #include "ergolift/sim/realtime_robot_link.hpp"
 #include "ergolift/sim/robot_computer_link.hpp"
@@ -94,7 +95,13 @@ class ClosedLoopStepper {
     if (k == 0 && !link_ && controller_->activate(in, 0.0) != control::ControllerStatus::ok)
       throw std::runtime_error("the controller refused to activate on the initial scene");
     const auto c0 = std::chrono::steady_clock::now();
-    const control::TickStatus status = link_ ? link_->cycle(now_ns, period_ns_, in, out) : controller_->tick(in, out);
+    control::TickStatus status = control::TickStatus::ok;
+    if (link_) {
+      status = link_->cycle(now_ns, period_ns_, in, out);
+    } else {
+      status = controller_->tick(in, out);
+      clamp_.apply(out.tau_robot);  // as the robot computer does before its drives
+    }
     const Period period{status,
                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count()};
     if (status == control::TickStatus::invalid_input || status == control::TickStatus::not_active) return period;
@@ -119,6 +126,11 @@ class ClosedLoopStepper {
   // --realtime: what runs once per period while the world is held for the robot computer.
   void on_held_period(std::function<void()> f) { held_ = std::move(f); }
   [[nodiscard]] const RealtimeRobotLink<S>* realtime() const noexcept { return realtime_.get(); }
+  // Ticks whose torques were clamped to the effort limits before the drives.
+  [[nodiscard]] std::uint64_t torque_clamped_ticks() const noexcept {
+    if (realtime_) return realtime_->statistics().clamped_reports;
+    return link_ ? link_->clamped_ticks() : clamp_.clamped_ticks();
+  }
 
  private:
   // A period on wall-clock time: the world held at its start until the robot computer's
@@ -153,6 +165,7 @@ class ClosedLoopStepper {
   std::unique_ptr<control::CollaborativeController<S>> controller_;
   std::unique_ptr<RobotComputerLink<S>> link_;
   std::unique_ptr<RealtimeRobotLink<S>> realtime_;
+  safety::TorqueClamp<typename S::Robot> clamp_;
   std::function<void()> held_;
   double start_timeout_s_ = 60.0;
   std::int64_t period_ns_;

@@ -37,6 +37,7 @@ struct RealtimeLinkStatistics {
   std::uint64_t periods = 0;
   std::uint64_t periods_without_report = 0;  // run periods in which no new report arrived
   std::uint64_t reports = 0, rejected = 0;
+  std::uint64_t clamped_reports = 0;  // reports of a tick whose torques were clamped
 };
 
 template <class S>
@@ -187,6 +188,7 @@ class RealtimeRobotLink {
       rt::unpack([&](auto f) { rt::visit_report<S>(*report_, f); }, values_.data());
       report_->to_outputs();
       ++stats_.reports;
+      stats_.clamped_reports += report_->torques_clamped > 0.0;
     }
   }
 

@@ -113,6 +113,7 @@ class RobotComputerLink {
   control::TickStatus cycle(std::int64_t now_ns, std::int64_t period_ns, const Inputs& in, Outputs& out) {
     drives_.set_joints(in.q_robot.s, in.nu_robot.template tail<S::Robot::n_joints>());
     computer_cycle(rt::Phase::run, now_ns, in);
+    clamped_ticks_ += report_->torques_clamped > 0.0;
     out = report_->out;
     set_time(now_ns + period_ns / 10);
     frames_to_computer_ = static_cast<std::uint32_t>(drives_.answer(*drive_side_, now_ns + period_ns / 10));
@@ -132,6 +133,8 @@ class RobotComputerLink {
   RobotComputerLink& operator=(const RobotComputerLink&) = delete;
 
   [[nodiscard]] double applied_torque(std::size_t j) const { return drives_.applied_torque(j); }
+  // Run cycles in which the robot computer clamped a torque to its effort limit.
+  [[nodiscard]] std::uint64_t clamped_ticks() const noexcept { return clamped_ticks_; }
 
   // The end of the run: the trace's files, or the stop message to the robot computer.
   void finish(std::int64_t now_ns) {
@@ -188,6 +191,7 @@ class RobotComputerLink {
       if (phase == rt::Phase::run) report_->out.status = r.tick;
       report_->drive_conditions = r.drive_conditions;
       report_->drives_in_fault = r.drives_in_fault;
+      report_->torques_clamped = r.torques_clamped;
       drives_.take(*drive_side_, now_ns);
       return r.ready;
     }
@@ -284,6 +288,7 @@ class RobotComputerLink {
   std::vector<double> values_;
   std::unique_ptr<rt::Report<S>> report_;
   bool finished_ = false;
+  std::uint64_t clamped_ticks_ = 0;
 };
 
 }  // namespace ergolift::sim

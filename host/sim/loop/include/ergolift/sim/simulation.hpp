@@ -215,6 +215,8 @@ struct SimReport {
   std::uint64_t realtime_periods_without_report = 0;
   double realtime_wake_up_p99_us = 0.0, realtime_wake_up_max_us = 0.0;
   std::uint64_t person_samples = 0;  // published over DDS (--human)
+  // Ticks whose commanded torques were clamped to the drives' effort limits.
+  std::uint64_t torque_clamped_ticks = 0;
 };
 
 // Runs the paper scenario. Throws ergolift::InputError / std::runtime_error on bad input.
