@@ -135,6 +135,7 @@ int run_udp(const Options& o) {
   auto sensors = std::make_unique<control::ControllerInputs<S>>();
   auto report = std::make_unique<Report<S>>();
   long cycles = 0, run_cycles = 0, failed_ticks = 0, fault_cycles = 0;
+  std::uint64_t malformed = 0, wrong_layout = 0;
   EventLogger events(computer->drives());
   for (;;) {
     if (!link->wait_readable(o.timeout_ms)) {
@@ -144,9 +145,11 @@ int run_udp(const Options& o) {
     std::size_t size = 0;
     MessageHeader h;
     if (link->receive(datagram.data(), datagram.size(), size) != platform::UdpSocket::Result::ok) continue;
+    // Only the simulator's socket reaches here (UdpSocket drops other senders); what is not
+    // a sensor message of this scenario's layout is dropped and counted, never fatal.
     if (size > datagram.size() || !decode_message(datagram.data(), size, h, values.data(), kSensors) ||
         h.kind != MessageKind::sensors) {
-      std::cerr << "warning: --sensors: a datagram of " << size << " bytes is not a sensor message; ignored\n";
+      ++malformed;
       continue;
     }
     if (h.phase == Phase::stop) break;
@@ -160,9 +163,10 @@ int run_udp(const Options& o) {
       continue;
     }
     if (h.n_values != static_cast<std::uint32_t>(kSensors)) {
-      std::cerr << "error: --sensors: a sensor message with " << h.n_values << " values, this loop (scenario "
-                << S::name << ") expects " << kSensors << "\n";
-      return 1;
+      if (wrong_layout++ == 0)
+        std::cerr << "warning: --sensors: a sensor message with " << h.n_values << " values, this loop (scenario "
+                  << S::name << ") expects " << kSensors << "; dropped (each such message is counted)\n";
+      continue;
     }
     unpack([&](auto f) { visit_sensors<S>(*sensors, f); }, values.data());
     // The drives' answers to the last SYNC, which the simulator sent before this message.
@@ -187,6 +191,7 @@ int run_udp(const Options& o) {
     if (h.phase == Phase::run) report->tick_status = static_cast<double>(r.tick);
     report->drive_conditions = r.drive_conditions;
     report->drives_in_fault = r.drives_in_fault;
+    report->torques_clamped = r.torques_clamped;
     pack([&](auto f) { visit_report<S>(static_cast<const Report<S>&>(*report), f); }, values.data());
     MessageHeader out = h;
     out.kind = MessageKind::report;
@@ -205,7 +210,9 @@ int run_udp(const Options& o) {
             << " controller ticks, " << failed_ticks << " failed; " << fault_cycles
             << " with a drive in fault), " << tunnel->malformed()
             << " malformed datagrams, " << computer->drives().master().bus(0).unknown_ids
-            << " unknown identifiers on bus 0\n";
+            << " unknown identifiers on bus 0; sensors: " << malformed << " malformed and " << wrong_layout
+            << " of another layout dropped; " << link->foreign() + tunnel->foreign()
+            << " datagrams from other senders dropped\n";
   return 0;
 }
 

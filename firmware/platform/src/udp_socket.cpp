@@ -79,8 +79,15 @@ UdpSocket::Result UdpSocket::send(const void* data, std::size_t size) noexcept {
 
 UdpSocket::Result UdpSocket::receive(void* data, std::size_t capacity, std::size_t& size) noexcept {
   for (;;) {
-    const ssize_t n = ::recv(fd_, data, capacity, MSG_DONTWAIT | MSG_TRUNC);
+    sockaddr_in from{};
+    socklen_t from_length = sizeof from;
+    const ssize_t n = ::recvfrom(fd_, data, capacity, MSG_DONTWAIT | MSG_TRUNC, reinterpret_cast<sockaddr*>(&from),
+                                 &from_length);
     if (n >= 0) {
+      if (peer_port_ != 0 && (from.sin_addr.s_addr != peer_address_ || ntohs(from.sin_port) != peer_port_)) {
+        ++foreign_;
+        continue;
+      }
       size = static_cast<std::size_t>(n);
       return Result::ok;
     }

@@ -27,8 +27,10 @@ class UdpSocket {
   enum class Result : std::uint8_t { ok, empty, would_block, io_error };
   // One datagram to the peer.
   Result send(const void* data, std::size_t size) noexcept;
-  // The next datagram into `data` (`size` set to its length; longer ones are truncated and
-  // then reported with their true length, so that callers can reject them).
+  // The next datagram from the peer into `data` (`size` set to its length; longer ones are
+  // truncated and then reported with their true length, so that callers can reject them).
+  // Datagrams from any other address or port are dropped and counted (foreign()): only the
+  // configured peer reaches the loop. With peer port 0 (not yet known) every sender does.
   Result receive(void* data, std::size_t capacity, std::size_t& size) noexcept;
   // Waits until a datagram is waiting or `timeout_ms` passed; true when one is waiting.
   bool wait_readable(int timeout_ms) noexcept;
@@ -36,6 +38,7 @@ class UdpSocket {
   [[nodiscard]] std::uint16_t local_port() const noexcept { return local_port_; }
   void set_peer_port(std::uint16_t port) noexcept { peer_port_ = port; }
   [[nodiscard]] int last_errno() const noexcept { return last_errno_; }
+  [[nodiscard]] std::uint64_t foreign() const noexcept { return foreign_; }
 
  private:
   UdpSocket() = default;
@@ -44,6 +47,7 @@ class UdpSocket {
   std::uint16_t peer_port_ = 0;
   std::uint16_t local_port_ = 0;
   int last_errno_ = 0;
+  std::uint64_t foreign_ = 0;
 };
 
 }  // namespace ergolift::platform

@@ -53,6 +53,8 @@ class UdpTunnel final : public Transport {
   // Waits until a datagram is waiting or `timeout_ms` passed; true when one is waiting.
   bool wait_readable(int timeout_ms) noexcept { return socket_->wait_readable(timeout_ms); }
   [[nodiscard]] std::uint64_t malformed() const noexcept { return malformed_; }
+  // Datagrams from another sender than the peer, dropped (UdpSocket::receive).
+  [[nodiscard]] std::uint64_t foreign() const noexcept { return socket_->foreign(); }
   [[nodiscard]] int last_errno() const noexcept { return socket_->last_errno(); }
 
   // The datagram codec (also used by tests).
