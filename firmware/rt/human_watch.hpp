@@ -54,6 +54,10 @@ class HumanWatch {
   // human_timestamp): the newest sample's.
   [[nodiscard]] const control::ControllerInputs<S>& inputs() const noexcept { return *inputs_; }
   [[nodiscard]] std::uint64_t stale_cycles() const noexcept { return stale_cycles_; }
+  // The newest sample is younger than the scenario's limit.
+  [[nodiscard]] bool fresh() const noexcept {
+    return monitor_.view().status == platform::dds::HumanStateStatus::fresh;
+  }
   // Cycles since the newest sample reached a cycle (0: this one).
   [[nodiscard]] std::uint64_t cycles_since_new() const noexcept { return cycles_since_new_; }
 

@@ -13,7 +13,9 @@
 // feet's forces arrive there each period (from `ergolift sim --realtime`, or a robot's
 // sensor bridge), the base and the box are the robot's own estimates
 // (estimation::OwnEstimates), and each tick's report goes back on the same socket.
+#include <array>
 #include <atomic>
+#include <cmath>
 #include <ctime>
 #include <optional>
 #include <chrono>
@@ -31,6 +33,7 @@
 #include "sensors_link.hpp"
 #include "run_setup.hpp"
 #include "ergolift/estimation/own_estimates.hpp"
+#include "ergolift/safety/supervisor.hpp"
 #include "ergolift/platform/dds/human_state_reader.hpp"
 #include "ergolift/platform/latency_histogram.hpp"
 #include "ergolift/platform/periodic_clock.hpp"
@@ -149,6 +152,20 @@ void report(const Options& o, const HoldSummary& s, const platform::ClockStatist
 // A quarter of a second of the stream's 100 Hz.
 constexpr std::uint64_t kPersonSamplesBeforeStart = 25;
 
+// The supervisor's transitions, kept in the loop and printed after it.
+struct TransitionLog {
+  struct Entry {
+    std::uint64_t cycle;
+    safety::Transition transition;
+  };
+  std::array<Entry, 32> entries{};
+  std::size_t count = 0, dropped = 0;
+  void add(std::uint64_t cycle, const safety::Transition& t) noexcept {
+    if (count < entries.size()) entries[count++] = {cycle, t};
+    else ++dropped;
+  }
+};
+
 struct RunSummary {
   std::uint64_t cycles = 0;
   long enabled_at = -1, active_at = -1;  // drives enabled; the controller's first tick
@@ -157,6 +174,8 @@ struct RunSummary {
   std::int64_t work_max_ns = 0, tick_max_ns = 0;
   std::uint64_t clamped_ticks = 0;  // ticks with a torque clamped to its effort limit
   bool activation_refused = false;
+  TransitionLog transitions;
+  safety::SupervisorState final_state = safety::SupervisorState::init;
 };
 
 // The controller on the robot's own estimates: the drives' joints, the base from the IMU
@@ -174,6 +193,10 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
   DriveBus& drives = computer.drives();
   std::uint64_t streak = 0;
   std::int64_t t0 = 0;
+  safety::Supervisor supervisor;
+  safety::CycleFacts facts;
+  facts.drives_commanded = true;  // the master walks every drive to operation enabled
+  std::uint64_t overruns_before = 0;
   clock.start();
   while (!g_stop.load(std::memory_order_relaxed) && !sensors.stop_requested() &&
          (o.cycles == 0 || s.cycles < static_cast<std::uint64_t>(o.cycles))) {
@@ -228,6 +251,9 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
       } else {
         ++s.ticks;
         const bool ok = r.tick == control::TickStatus::ok;
+        facts.tick_ok = ok;
+        facts.torques_clamped = r.torques_clamped;
+        facts.outputs_finite = computer.outputs().wrenches.allFinite() && std::isfinite(computer.outputs().psi);
         s.failed_ticks += !ok;
         streak = ok ? 0 : streak + 1;
         if (streak > s.longest_failure_streak) s.longest_failure_streak = streak;
@@ -241,12 +267,22 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
         sensors.send_report(*report, s.cycles, now);
       }
     }
+    facts.drives_enabled = ready;
+    facts.drive_fault = any_drive_in_fault(drives);
+    facts.inputs_ready = inputs_ready;
+    facts.controller_active = s.active_at >= 0;
+    facts.person_ok = human.fresh();
+    facts.overrun = clock.statistics().overruns != overruns_before;
+    overruns_before = clock.statistics().overruns;
+    const safety::Transition transition = supervisor.step(facts);
+    if (transition.changed) s.transitions.add(s.cycles, transition);
     events.collect(drives, s.cycles);
     const std::int64_t work = platform::PeriodicClock::now_ns() - now;
     if (work > s.work_max_ns) s.work_max_ns = work;
     ++s.cycles;
   }
   s.clamped_ticks = computer.clamp().clamped_ticks();
+  s.final_state = supervisor.state();
   return s;
 }
 
@@ -260,6 +296,14 @@ void report(const Options& o, const RunSummary& s, const platform::ClockStatisti
             << " with a torque clamped to its limit; " << s.fault_cycles
             << " cycles with a drive in fault\n";
   print_clock(std::cout, c, s.work_max_ns, events);
+  std::cout << "  supervisor (watching; its reactions are not wired to the controller yet): ";
+  for (std::size_t i = 0; i < s.transitions.count; ++i) {
+    const auto& e = s.transitions.entries[i];
+    std::cout << (i ? "; " : "") << safety::to_string(e.transition.from) << " -> " << safety::to_string(e.transition.to)
+              << " at cycle " << e.cycle << " (" << safety::to_string(e.transition.cause) << ")";
+  }
+  if (s.transitions.dropped > 0) std::cout << "; " << s.transitions.dropped << " more";
+  std::cout << "; final state " << safety::to_string(s.final_state) << "\n";
   std::cout << "  robot sensors: " << sensors.imu_samples() << " IMU samples, " << sensors.rejected()
             << " datagrams rejected, " << sensors.reports_dropped() << " reports dropped\n";
 }

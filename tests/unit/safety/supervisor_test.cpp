@@ -1,0 +1,164 @@
+// Supervisor, state by state: init → enabling when the drives are commanded; enabling →
+// hold once the drives are enabled, the inputs ready and the controller active; hold →
+// collaborate after hold_ticks; each watched fault engages safe_hold exactly when it has
+// persisted its ticks (and not a tick before); safe_hold → hold after recover_ticks clear;
+// a drive in fault latches fault from any state; nothing is allocated.
+#include <gtest/gtest.h>
+
+#include "ergolift/safety/supervisor.hpp"
+#include "ergolift/test/heap_counter.hpp"
+
+namespace {
+
+using namespace ergolift::safety;
+
+CycleFacts running() {
+  CycleFacts f;
+  f.drives_commanded = f.drives_enabled = f.inputs_ready = f.controller_active = true;
+  return f;
+}
+
+// A supervisor brought to `target` (hold or collaborate) on clean cycles.
+Supervisor at(SupervisorState target, const SupervisorParameters& p = {}) {
+  Supervisor s(p);
+  CycleFacts f;
+  f.drives_commanded = true;
+  EXPECT_EQ(s.step(f).to, SupervisorState::enabling);
+  EXPECT_EQ(s.step(running()).to, SupervisorState::hold);
+  while (s.state() != target) s.step(running());
+  return s;
+}
+
+TEST(Supervisor, StartsThroughEnablingAndHoldToCollaborate) {
+  SupervisorParameters p;
+  p.hold_ticks = 10;
+  Supervisor s(p);
+  EXPECT_FALSE(s.step(CycleFacts{}).changed);
+  EXPECT_EQ(s.state(), SupervisorState::init);
+  CycleFacts f;
+  f.drives_commanded = true;
+  Transition t = s.step(f);
+  EXPECT_TRUE(t.changed);
+  EXPECT_EQ(t.cause, SupervisorCause::drives_commanded);
+  f.drives_enabled = true;  // not yet the inputs nor the controller
+  EXPECT_FALSE(s.step(f).changed);
+  t = s.step(running());
+  EXPECT_EQ(t.from, SupervisorState::enabling);
+  EXPECT_EQ(t.to, SupervisorState::hold);
+  EXPECT_EQ(t.cause, SupervisorCause::started);
+  for (int k = 1; k < 10; ++k) EXPECT_FALSE(s.step(running()).changed) << k;
+  t = s.step(running());
+  EXPECT_EQ(t.to, SupervisorState::collaborate);
+  EXPECT_EQ(t.cause, SupervisorCause::hold_settled);
+}
+
+struct Fault {
+  const char* name;
+  void (*apply)(CycleFacts&);
+  int SupervisorParameters::*ticks;
+  SupervisorCause cause;
+};
+
+TEST(Supervisor, EachWatchedFaultEngagesSafeHoldAfterExactlyItsTicks) {
+  const Fault faults[] = {
+      {"feedback", [](CycleFacts& f) { f.drives_enabled = false; }, &SupervisorParameters::feedback_lost_ticks,
+       SupervisorCause::feedback_lost},
+      {"person", [](CycleFacts& f) { f.person_ok = false; }, &SupervisorParameters::person_stale_ticks,
+       SupervisorCause::person_stale},
+      {"tick", [](CycleFacts& f) { f.tick_ok = false; }, &SupervisorParameters::qp_failure_ticks,
+       SupervisorCause::tick_failures},
+      {"clamp", [](CycleFacts& f) { f.torques_clamped = 2; }, &SupervisorParameters::clamp_ticks,
+       SupervisorCause::torque_clamps},
+      {"overrun", [](CycleFacts& f) { f.overrun = true; }, &SupervisorParameters::overrun_ticks,
+       SupervisorCause::overruns},
+  };
+  for (const Fault& fault : faults)
+    for (SupervisorState from : {SupervisorState::hold, SupervisorState::collaborate}) {
+      SupervisorParameters p;
+      p.hold_ticks = 20;
+      Supervisor s = at(from, p);
+      CycleFacts f = running();
+      fault.apply(f);
+      const int ticks = p.*fault.ticks;
+      // One tick short, then a clean tick: the streak starts again.
+      for (int k = 1; k < ticks; ++k) ASSERT_EQ(s.step(f).to, from) << fault.name << " " << k;
+      if (from == SupervisorState::hold) ASSERT_EQ(s.state(), from);
+      Supervisor fresh = at(from, p);
+      for (int k = 1; k < ticks; ++k) fresh.step(f);
+      const Transition t = fresh.step(f);
+      EXPECT_TRUE(t.changed) << fault.name;
+      EXPECT_EQ(t.from, from) << fault.name;
+      EXPECT_EQ(t.to, SupervisorState::safe_hold) << fault.name;
+      EXPECT_EQ(t.cause, fault.cause) << fault.name;
+    }
+}
+
+TEST(Supervisor, AnOutputNotFiniteEngagesSafeHoldAtOnce) {
+  Supervisor s = at(SupervisorState::collaborate);
+  CycleFacts f = running();
+  f.outputs_finite = false;
+  const Transition t = s.step(f);
+  EXPECT_EQ(t.to, SupervisorState::safe_hold);
+  EXPECT_EQ(t.cause, SupervisorCause::output_not_finite);
+}
+
+TEST(Supervisor, SafeHoldReturnsToHoldOnlyAfterRecoverTicksClear) {
+  SupervisorParameters p;
+  p.recover_ticks = 30;
+  p.hold_ticks = 10;
+  Supervisor s = at(SupervisorState::collaborate, p);
+  CycleFacts bad = running();
+  bad.outputs_finite = false;
+  ASSERT_EQ(s.step(bad).to, SupervisorState::safe_hold);
+  for (int k = 0; k < 29; ++k) ASSERT_EQ(s.step(running()).to, SupervisorState::safe_hold) << k;
+  CycleFacts late = running();
+  late.person_ok = false;  // one unclear cycle restarts the count
+  EXPECT_EQ(s.step(late).to, SupervisorState::safe_hold);
+  for (int k = 0; k < 29; ++k) ASSERT_EQ(s.step(running()).to, SupervisorState::safe_hold) << k;
+  const Transition t = s.step(running());
+  EXPECT_EQ(t.to, SupervisorState::hold);
+  EXPECT_EQ(t.cause, SupervisorCause::recovered);
+}
+
+TEST(Supervisor, ADriveInFaultLatchesFaultFromEveryState) {
+  for (SupervisorState from : {SupervisorState::init, SupervisorState::enabling, SupervisorState::hold,
+                               SupervisorState::collaborate, SupervisorState::safe_hold}) {
+    Supervisor s;
+    if (from == SupervisorState::enabling) {
+      CycleFacts f;
+      f.drives_commanded = true;
+      s.step(f);
+    } else if (from != SupervisorState::init) {
+      s = at(from == SupervisorState::safe_hold ? SupervisorState::collaborate : from);
+      if (from == SupervisorState::safe_hold) {
+        CycleFacts bad = running();
+        bad.outputs_finite = false;
+        s.step(bad);
+      }
+    }
+    ASSERT_EQ(s.state(), from);
+    CycleFacts f = running();
+    f.drive_fault = true;
+    const Transition t = s.step(f);
+    EXPECT_EQ(t.to, SupervisorState::fault) << to_string(from);
+    EXPECT_EQ(t.cause, SupervisorCause::drive_fault);
+    for (int k = 0; k < 1000; ++k) ASSERT_EQ(s.step(running()).to, SupervisorState::fault);
+  }
+}
+
+TEST(Supervisor, EveryStateStepsWithoutAllocating) {
+  ergolift::test::HeapCounter counter;
+  Supervisor s;
+  CycleFacts f;
+  f.drives_commanded = true;
+  for (int k = 0; k < 100000; ++k) {
+    CycleFacts c = k < 10 ? f : running();
+    if (k % 5000 == 4000) c.outputs_finite = false;
+    if (k == 90000) c.drive_fault = true;
+    s.step(c);
+  }
+  EXPECT_EQ(counter.allocations(), 0u);
+  EXPECT_EQ(s.state(), SupervisorState::fault);
+}
+
+}  // namespace
