@@ -276,6 +276,8 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
     overruns_before = clock.statistics().overruns;
     const safety::Transition transition = supervisor.step(facts);
     if (transition.changed) s.transitions.add(s.cycles, transition);
+    // The reaction wired so far: the references held outside collaboration.
+    computer.controller().hold_references(supervisor.state() != safety::SupervisorState::collaborate);
     events.collect(drives, s.cycles);
     const std::int64_t work = platform::PeriodicClock::now_ns() - now;
     if (work > s.work_max_ns) s.work_max_ns = work;
@@ -296,7 +298,7 @@ void report(const Options& o, const RunSummary& s, const platform::ClockStatisti
             << " with a torque clamped to its limit; " << s.fault_cycles
             << " cycles with a drive in fault\n";
   print_clock(std::cout, c, s.work_max_ns, events);
-  std::cout << "  supervisor (watching; its reactions are not wired to the controller yet): ";
+  std::cout << "  supervisor (references held outside collaborate; the rest of the ladder not yet): ";
   for (std::size_t i = 0; i < s.transitions.count; ++i) {
     const auto& e = s.transitions.entries[i];
     std::cout << (i ? "; " : "") << safety::to_string(e.transition.from) << " -> " << safety::to_string(e.transition.to)

@@ -113,3 +113,27 @@ TEST(TrajectoryAdvancement, ThePapersGainAtOneKilohertzConvergesWithoutOvershoot
 }
 
 }  // namespace
+
+namespace {
+
+// Held (the supervisor's hold), psi stays where it is and its rate and the reference's rate
+// are zero while the hand moves away; released, psi follows again.
+TEST(TrajectoryAdvancement, HeldPsiStaysWhileTheHandMovesAndFollowsOnceReleased) {
+  Advancement a = three_postures(20.0, 0.5);
+  const Eigen::Matrix3d J_s = Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d target = J_s * a.desired(1.5);
+  for (int k = 0; k < 2000; ++k) a.step(J_s * a.delta(a.psi()), J_s * a.desired(a.psi()), target, Eigen::Vector3d::Zero(), 0.001);
+  const double psi = a.psi();
+  EXPECT_GT(psi, 1.0);
+  for (int k = 0; k < 1000; ++k) {
+    a.hold();
+    EXPECT_EQ(a.psi(), psi);
+    EXPECT_EQ(a.psi_dot(), 0.0);
+    EXPECT_TRUE(a.desired_rate().isZero());
+  }
+  const Eigen::Vector3d low = J_s * a.desired(0.5);
+  for (int k = 0; k < 2000; ++k) a.step(J_s * a.delta(a.psi()), J_s * a.desired(a.psi()), low, Eigen::Vector3d::Zero(), 0.001);
+  EXPECT_NEAR(a.psi(), 0.5, 0.05);
+}
+
+}  // namespace

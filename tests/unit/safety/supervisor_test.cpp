@@ -75,7 +75,7 @@ TEST(Supervisor, EachWatchedFaultEngagesSafeHoldAfterExactlyItsTicks) {
   for (const Fault& fault : faults)
     for (SupervisorState from : {SupervisorState::hold, SupervisorState::collaborate}) {
       SupervisorParameters p;
-      p.hold_ticks = 20;
+      p.hold_ticks = from == SupervisorState::hold ? 1000 : 20;  // hold must not settle meanwhile
       Supervisor s = at(from, p);
       CycleFacts f = running();
       fault.apply(f);

@@ -63,6 +63,11 @@ class CollaborativeController {
   ControllerStatus activate(const Inputs& in, double psi0 = 0.0) noexcept;
 
   void deactivate() noexcept { active_ = false; }
+  // The references held where they are (psi frozen: the robot keeps its posture with the
+  // box while the person moves), as the supervisor's hold and safe hold ask; off: they follow
+  // the person again.
+  void hold_references(bool hold) noexcept { hold_references_ = hold; }
+  bool references_held() const noexcept { return hold_references_; }
   bool active() const noexcept { return active_; }
   const Parameters& parameters() const noexcept { return p_; }
   Solver& solver() noexcept { return solver_; }
@@ -189,6 +194,7 @@ class CollaborativeController {
   ClockFunction clock_ = nullptr;
   bool configured_ = false;
   bool active_ = false;
+  bool hold_references_ = false;
   bool warm_ = false;
   int failed_ticks_ = 0;
   static constexpr int anchor_k_ = first_robot_foot();
@@ -397,7 +403,8 @@ void CollaborativeController<S>::advance(Outputs& out) noexcept {
     p_dot_des.template segment<3>(3 * hp) =
         human_.J.template block<3, Human::nv>(6 * km, 0) * nu_human_;
   }
-  advancement_.step(a, p, p_des, p_dot_des, p_.period);
+  if (hold_references_) advancement_.hold();
+  else advancement_.step(a, p, p_des, p_dot_des, p_.period);
   s_des_ = advancement_.desired(advancement_.psi());
   s_dot_des_ = advancement_.desired_rate();
   out.psi = advancement_.psi();

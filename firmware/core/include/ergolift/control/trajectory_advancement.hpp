@@ -73,6 +73,9 @@ class TrajectoryAdvancement {
 
   Joints desired_rate() const noexcept { return delta(psi_) * psi_dot_; }
 
+  // One tick with the references held where they are (the supervisor's hold): psi stays.
+  void hold() noexcept { psi_dot_ = 0.0; }
+
   // One tick: the tangent a = dp/dpsi of the hands' positions p along the path at psi,
   // their desired positions and velocities. Returns psi_dot.
   double step(const TaskVector& a, const TaskVector& p, const TaskVector& p_des,

@@ -5,7 +5,7 @@
 // reports the transitions after the run.
 //
 //   init ──drives commanded──▶ enabling ──enabled, inputs ready, controller active──▶ hold
-//   hold ──hold_ticks in hold, every fact clear──▶ collaborate
+//   hold ──hold_ticks in hold without a fault engaging──▶ collaborate
 //   hold | collaborate ──a watched fault persists──▶ safe_hold ──recover_ticks clear──▶ hold
 //   any ──a drive in fault──▶ fault (latched)
 //
@@ -49,7 +49,10 @@ struct CycleFacts {
 
 // Ticks each fault must persist before it engages the reaction (1 ms ticks).
 struct SupervisorParameters {
-  int hold_ticks = 500;          // in hold, box held and references frozen, before collaborating
+  // In hold, the box held and the references frozen, before collaborating: fixed, so that
+  // the references are released while the person still stands (a late release would have
+  // the references catch up with a person already lifting).
+  int hold_ticks = 500;
   int feedback_lost_ticks = 5;
   int person_stale_ticks = 50;   // the scenario's human_state_max_age at 1 kHz
   int qp_failure_ticks = 5;
@@ -88,7 +91,7 @@ class Supervisor {
         case SupervisorState::collaborate:
           cause = watched_fault();
           if (cause != SupervisorCause::none) state_ = SupervisorState::safe_hold;
-          else if (state_ == SupervisorState::hold && in_state_ + 1 >= p_.hold_ticks && clear_ >= p_.hold_ticks)
+          else if (state_ == SupervisorState::hold && in_state_ + 1 >= p_.hold_ticks)
             state_ = SupervisorState::collaborate, cause = SupervisorCause::hold_settled;
           break;
         case SupervisorState::safe_hold:

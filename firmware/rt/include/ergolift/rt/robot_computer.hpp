@@ -104,6 +104,7 @@ class RobotComputer {
   [[nodiscard]] const Outputs& outputs() const noexcept { return *out_; }
   [[nodiscard]] const Inputs& inputs() const noexcept { return *in_; }  // as the tick saw them
   [[nodiscard]] bool active() const noexcept { return active_; }
+  [[nodiscard]] Controller& controller() noexcept { return *controller_; }
   [[nodiscard]] const safety::TorqueClamp<typename S::Robot>& clamp() const noexcept { return clamp_; }
 
  private:
