@@ -97,6 +97,16 @@ bool any_drive_in_fault(const DriveBus& drives) noexcept {
   return false;
 }
 
+// A drive the loop cannot count on any more: its fault, an emergency, its heartbeat lost or
+// its bus off. Missing feedback alone is the supervisor's feedback watch (it may come back).
+bool drive_lost(const DriveBus& drives) noexcept {
+  constexpr std::uint16_t lost = can::condition::drive_fault | can::condition::emergency |
+                                 can::condition::heartbeat_lost | can::condition::bus_off;
+  for (std::size_t j = 0; j < drives.joint_count(); ++j)
+    if ((drives.master().joint(j).conditions & lost) != 0) return true;
+  return false;
+}
+
 // The summary's clock line, for every stage.
 void print_clock(std::ostream& out, const platform::ClockStatistics& c, std::int64_t work_max_ns, const EventLogger& events) {
   out << "  overruns " << c.overruns << " (" << c.missed_deadlines << " deadlines missed); wake-up latency p50 "
@@ -268,7 +278,7 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
       }
     }
     facts.drives_enabled = ready;
-    facts.drive_fault = any_drive_in_fault(drives);
+    facts.drive_fault = drive_lost(drives);
     facts.inputs_ready = inputs_ready;
     facts.controller_active = s.active_at >= 0;
     facts.person_ok = human.fresh();

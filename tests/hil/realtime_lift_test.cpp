@@ -100,7 +100,15 @@ double figure(const std::string& text, const std::string& pattern) {
   return std::stod(m[1].str());
 }
 
-TEST(RealtimeLift, TheWholePipelineLiftsTheBoxAcrossFourProcesses) {
+struct PipelineRun {
+  Process sim, rt, stream;
+  std::string sim_out, rt_out, stream_out, report;
+};
+
+// The four processes through the lift; with stall_s > 0, ergolift stream stopped (SIGSTOP)
+// at stall_at_s after the robot computer started, for stall_s: the person's data stop.
+PipelineRun run_pipeline(double stall_at_s = 0.0, double stall_s = 0.0) {
+  PipelineRun run;
   // A discovery tag of this run's own: other DDS programs on the machine do not cross in.
   const std::string uri = "file://" + std::string(msg::kLoopbackConfigPath) + ",<Discovery><Tag>ergolift-lift-" +
                           std::to_string(getpid()) + "</Tag></Discovery>";
@@ -112,38 +120,49 @@ TEST(RealtimeLift, TheWholePipelineLiftsTheBoxAcrossFourProcesses) {
   const std::string rt_sensors = std::to_string(free_port()), sim_sensors = std::to_string(free_port());
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(150);
 
-  Process stream = spawn({ERGOLIFT_STREAM_BIN, "--input", "dds", "--wait-timeout", "90", "--idle-timeout", "3",
-                          "--loop-only"},
-                         dir, "stream");
-  Process sim = spawn({ERGOLIFT_SIM_BIN, "--motion", "lift", "--realtime", "--human", "suit", "--drives",
-                       "udp:" + sim_can + ":" + rt_can, "--sensors", "udp:" + sim_sensors + ":" + rt_sensors,
-                       "--out", (dir / "sim").string(), "--no-plots"},
-                      dir, "sim");
-  ASSERT_NE(stream.pid, 0);
-  ASSERT_NE(sim.pid, 0);
+  run.stream = spawn({ERGOLIFT_STREAM_BIN, "--input", "dds", "--wait-timeout", "90", "--idle-timeout", "3",
+                      "--loop-only"},
+                     dir, "stream");
+  run.sim = spawn({ERGOLIFT_SIM_BIN, "--motion", "lift", "--realtime", "--human", "suit", "--drives",
+                   "udp:" + sim_can + ":" + rt_can, "--sensors", "udp:" + sim_sensors + ":" + rt_sensors,
+                   "--out", (dir / "sim").string(), "--no-plots"},
+                  dir, "sim");
+  if (run.stream.pid == 0 || run.sim.pid == 0) return run;
   // The simulator writes the robot's references before it waits for the robot computer.
   const fs::path references = dir / "sim" / "references.yaml";
   while (!fs::exists(references) && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_TRUE(fs::exists(references)) << read_text(sim.err);
-  Process rt = spawn({ERGOLIFT_RT_BIN, "run", "--clock", "realtime", "--can", "udp:" + rt_can + ":" + sim_can,
-                      "--sensors", "udp:" + rt_sensors + ":" + sim_sensors, "--human", "dds", "--references",
-                      references.string()},
-                     dir, "rt");
-  ASSERT_NE(rt.pid, 0);
-  finish(sim, deadline);
-  finish(rt, deadline);
-  finish(stream, deadline);
+  if (!fs::exists(references)) return run;
+  run.rt = spawn({ERGOLIFT_RT_BIN, "run", "--clock", "realtime", "--can", "udp:" + rt_can + ":" + sim_can,
+                  "--sensors", "udp:" + rt_sensors + ":" + sim_sensors, "--human", "dds", "--references",
+                  references.string()},
+                 dir, "rt");
+  if (stall_s > 0.0 && run.rt.pid != 0) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(stall_at_s));
+    kill(run.stream.pid, SIGSTOP);
+    std::this_thread::sleep_for(std::chrono::duration<double>(stall_s));
+    kill(run.stream.pid, SIGCONT);
+  }
+  finish(run.sim, deadline);
+  finish(run.rt, deadline);
+  finish(run.stream, deadline);
+  run.sim_out = read_text(run.sim.out) + read_text(run.sim.err);
+  run.rt_out = read_text(run.rt.out);
+  run.stream_out = read_text(run.stream.err);
+  run.report = read_text(dir / "sim" / "report.json");
+  std::printf("--- ergolift sim\n%s--- ergolift-rt\n%s%s--- ergolift stream\n%s", run.sim_out.c_str(),
+              run.rt_out.c_str(), read_text(run.rt.err).substr(0, 2000).c_str(), run.stream_out.c_str());
+  fs::remove_all(dir);
+  return run;
+}
 
-  const std::string sim_out = read_text(sim.out) + read_text(sim.err), rt_out = read_text(rt.out), stream_out = read_text(stream.err);
-  const std::string report = read_text(dir / "sim" / "report.json");
-  std::printf("--- ergolift sim\n%s--- ergolift-rt\n%s%s--- ergolift stream\n%s", sim_out.c_str(), rt_out.c_str(),
-              read_text(rt.err).substr(0, 2000).c_str(), stream_out.c_str());
-  EXPECT_EQ(sim.status, 0) << "ergolift sim failed or was lost";
-  EXPECT_EQ(rt.status, 0) << "ergolift-rt failed or was lost";
-  EXPECT_EQ(stream.status, 0) << "ergolift stream failed or was lost";
+TEST(RealtimeLift, TheWholePipelineLiftsTheBoxAcrossFourProcesses) {
+  const PipelineRun run = run_pipeline();
+  const std::string &sim_out = run.sim_out, &rt_out = run.rt_out, &stream_out = run.stream_out, &report = run.report;
+  EXPECT_EQ(run.sim.status, 0) << "ergolift sim failed or was lost";
+  EXPECT_EQ(run.rt.status, 0) << "ergolift-rt failed or was lost";
+  EXPECT_EQ(run.stream.status, 0) << "ergolift stream failed or was lost";
   ASSERT_NE(sim_out.find(": completed"), std::string::npos) << sim_out;
-
   // The simulator's measures, from its report.
   EXPECT_GE(figure(report, R"("grasp_compression_min": ([0-9.e+-]+))"), 20.0) << report;
   for (const char* axis : {"x", "y", "z"}) {
@@ -167,7 +186,29 @@ TEST(RealtimeLift, TheWholePipelineLiftsTheBoxAcrossFourProcesses) {
               figure(rt_out, R"(overruns ([0-9]+))"), figure(rt_out, R"(wake-up latency p50 [0-9.]+ us, p99 [0-9.]+ us, max ([0-9.]+) us)"),
               figure(sim_out, R"(periods, ([0-9]+) overruns)"), figure(sim_out, R"(wake-up p99 [0-9]+ us, max ([0-9]+) us)"),
               reduction);
-  fs::remove_all(dir);
+  EXPECT_NE(rt_out.find("hold -> collaborate"), std::string::npos) << rt_out;
+  EXPECT_EQ(rt_out.find("safe_hold"), std::string::npos) << rt_out;
+}
+
+// The person's data stop for a second in the middle of the lift (the stream frozen): the
+// supervisor goes to safe hold on the stale data (the robot keeps its posture with the box),
+// returns to hold and collaboration once the data are back, and the lift goes on: the robot
+// stays up, the box is held, no torque beyond its limit.
+TEST(RealtimeLift, ThePersonsDataStoppingForASecondEngagesSafeHoldAndTheLiftGoesOn) {
+  const PipelineRun run = run_pipeline(3.5, 1.0);
+  EXPECT_EQ(run.sim.status, 0) << "ergolift sim failed or was lost";
+  EXPECT_EQ(run.rt.status, 0) << "ergolift-rt failed or was lost";
+  EXPECT_EQ(run.stream.status, 0) << "ergolift stream failed or was lost";
+  ASSERT_NE(run.sim_out.find(": completed"), std::string::npos) << run.sim_out;
+  EXPECT_NE(run.rt_out.find("collaborate -> safe_hold at cycle"), std::string::npos) << run.rt_out;
+  EXPECT_NE(run.rt_out.find("(person's data stale or invalid)"), std::string::npos) << run.rt_out;
+  EXPECT_NE(run.rt_out.find("safe_hold -> hold"), std::string::npos) << run.rt_out;
+  EXPECT_NE(run.rt_out.find("final state collaborate"), std::string::npos) << run.rt_out;
+  EXPECT_GE(figure(run.report, R"("grasp_compression_min": ([0-9.e+-]+))"), 20.0) << run.report;
+  EXPECT_GT(figure(run.report, R"("robot_cop_margin_min": ([0-9.e+-]+))"), 0.0) << run.report;  // stayed up
+  EXPECT_LE(figure(run.report, R"("robot_torque_ratio_max": ([0-9.e+-]+))"), 1.0) << run.report;
+  for (const char* axis : {"x", "y", "z"})
+    EXPECT_LT(figure(run.report, std::string("\"") + axis + R"(": \{"max": ([0-9.e+-]+))"), 0.05) << axis;
 }
 
 }  // namespace

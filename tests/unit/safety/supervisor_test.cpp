@@ -114,7 +114,11 @@ TEST(Supervisor, SafeHoldReturnsToHoldOnlyAfterRecoverTicksClear) {
   CycleFacts late = running();
   late.person_ok = false;  // one unclear cycle restarts the count
   EXPECT_EQ(s.step(late).to, SupervisorState::safe_hold);
-  for (int k = 0; k < 29; ++k) ASSERT_EQ(s.step(running()).to, SupervisorState::safe_hold) << k;
+  CycleFacts miss = running();
+  miss.drives_enabled = false;  // one cycle's feedback missing is not a fault yet: clear
+  miss.overrun = true;          // nor one overrun
+  EXPECT_EQ(s.step(miss).to, SupervisorState::safe_hold);
+  for (int k = 0; k < 28; ++k) ASSERT_EQ(s.step(running()).to, SupervisorState::safe_hold) << k;
   const Transition t = s.step(running());
   EXPECT_EQ(t.to, SupervisorState::hold);
   EXPECT_EQ(t.cause, SupervisorCause::recovered);

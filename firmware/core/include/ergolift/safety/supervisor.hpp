@@ -123,8 +123,11 @@ class Supervisor {
     clamped_ = f.torques_clamped > 0 ? clamped_ + 1 : 0;
     overruns_ = f.overrun ? overruns_ + 1 : 0;
     not_finite_ = !f.outputs_finite;
-    const bool clear = !f.drive_fault && (!running || (f.drives_enabled && f.person_ok && f.tick_ok)) &&
-                       f.outputs_finite && f.torques_clamped == 0 && !f.overrun;
+    // Clear: nothing wrong now but the drives' feedback and the clock, whose single misses
+    // (two loops on their own clocks drifting in phase) are clear while short of their streaks.
+    const bool clear = !f.drive_fault && (!running || (f.person_ok && f.tick_ok)) && f.outputs_finite &&
+                       f.torques_clamped == 0 && feedback_lost_ < p_.feedback_lost_ticks &&
+                       overruns_ < p_.overrun_ticks;
     clear_ = clear ? clear_ + 1 : 0;
   }
 
