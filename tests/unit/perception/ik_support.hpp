@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ergolift/perception/human_estimator.hpp"
+#include "ergolift/perception/suit_layout.hpp"
 #include "ergolift/perception/synthetic.hpp"
 
 namespace ergolift::perception::test {
@@ -13,15 +14,10 @@ namespace ergolift::perception::test {
 // Every model frame whose name ends in "_imu".
 template <class Model>
 std::vector<std::string> imu_frames() {
-  std::vector<std::string> out;
-  for (const auto& name : Model::frame_names)
-    if (name.size() > 4 && name.substr(name.size() - 4) == "_imu") out.emplace_back(name);
-  return out;
+  return perception::imu_frames<Model>();
 }
 
-inline std::vector<ShoeChannels> shoe_channels() {
-  return {{"l_shoe", "l_shoe_front_ft", "l_shoe_rear_ft"}, {"r_shoe", "r_shoe_front_ft", "r_shoe_rear_ft"}};
-}
+inline std::vector<ShoeChannels> shoe_channels() { return perception::default_shoe_channels(); }
 
 struct RunErrors {
   double joint_rms = 0.0;        // rad, over joints and frames after the settling time

@@ -28,6 +28,7 @@
 #include "ergolift/platform/udp_socket.hpp"
 #include "ergolift/platform/udp_tunnel.hpp"
 #include "ergolift/rt/cycle_messages.hpp"
+#include "ergolift/sim/foot_normal_forces.hpp"
 #include "ergolift/sim/simulated_drives.hpp"
 #include "ergolift/sim/world.hpp"
 
@@ -153,13 +154,8 @@ class RealtimeRobotLink {
     world.robot_state(p, R, s, nu);
     imu_.R_IB = R;
     imu_.omega_B = R.transpose() * nu.segment<3>(3);
-    imu_.foot_normal_force.setZero();
-    for (const auto& f : world.robot_feet()) {
-      int rank = 0;
-      for (int i = 0; i < f.contact_index; ++i)
-        rank += S::contacts[i].agent == control::Agent::robot && S::contacts[i].kind == control::ContactKind::foot;
-      if (rank < 2) imu_.foot_normal_force(rank) = f.normal_force;
-    }
+    const std::array<double, 2> fz = robot_foot_normal_forces<S>(world);
+    imu_.foot_normal_force = Eigen::Vector2d(fz[0], fz[1]);
   }
 
   void send(rt::MessageKind kind, rt::Phase phase, int n_values) {

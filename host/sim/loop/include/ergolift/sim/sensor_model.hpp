@@ -21,6 +21,7 @@
 
 #include "ergolift/estimation/base_estimator.hpp"
 #include "ergolift/estimation/object_estimator.hpp"
+#include "ergolift/sim/foot_normal_forces.hpp"
 #include "ergolift/sim/person_driver.hpp"
 #include "ergolift/sim/simulation.hpp"
 #include "ergolift/sim/world.hpp"
@@ -85,14 +86,7 @@ class SensorModel {
       estimator_.reset(in.q_robot);
       base_started_ = true;
     }
-    // Each robot foot's measured normal force, in the order of the robot's foot contacts.
-    std::array<double, 2> fz{0.0, 0.0};
-    for (const auto& f : world.robot_feet()) {
-      int rank = 0;
-      for (int i = 0; i < f.contact_index; ++i)
-        rank += S::contacts[i].agent == control::Agent::robot && S::contacts[i].kind == control::ContactKind::foot;
-      if (rank < 2) fz[static_cast<std::size_t>(rank)] = f.normal_force;
-    }
+    const std::array<double, 2> fz = robot_foot_normal_forces<S>(world);
     // The IMU: the world's orientation and angular velocity (base frame) with white noise
     // (its own generator, so that the shoes' noise sequence is the same with or without it).
     Eigen::Vector3d tilt, gyro_error;
