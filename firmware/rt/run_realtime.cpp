@@ -97,16 +97,6 @@ bool any_drive_in_fault(const DriveBus& drives) noexcept {
   return false;
 }
 
-// A drive the loop cannot count on any more: its fault, an emergency, its heartbeat lost or
-// its bus off. Missing feedback alone is the supervisor's feedback watch (it may come back).
-bool drive_lost(const DriveBus& drives) noexcept {
-  constexpr std::uint16_t lost = can::condition::drive_fault | can::condition::emergency |
-                                 can::condition::heartbeat_lost | can::condition::bus_off;
-  for (std::size_t j = 0; j < drives.joint_count(); ++j)
-    if ((drives.master().joint(j).conditions & lost) != 0) return true;
-  return false;
-}
-
 // The summary's clock line, for every stage.
 void print_clock(std::ostream& out, const platform::ClockStatistics& c, std::int64_t work_max_ns, const EventLogger& events) {
   out << "  overruns " << c.overruns << " (" << c.missed_deadlines << " deadlines missed); wake-up latency p50 "
@@ -162,20 +152,6 @@ void report(const Options& o, const HoldSummary& s, const platform::ClockStatist
 // A quarter of a second of the stream's 100 Hz.
 constexpr std::uint64_t kPersonSamplesBeforeStart = 25;
 
-// The supervisor's transitions, kept in the loop and printed after it.
-struct TransitionLog {
-  struct Entry {
-    std::uint64_t cycle;
-    safety::Transition transition;
-  };
-  std::array<Entry, 32> entries{};
-  std::size_t count = 0, dropped = 0;
-  void add(std::uint64_t cycle, const safety::Transition& t) noexcept {
-    if (count < entries.size()) entries[count++] = {cycle, t};
-    else ++dropped;
-  }
-};
-
 struct RunSummary {
   std::uint64_t cycles = 0;
   long enabled_at = -1, active_at = -1;  // drives enabled; the controller's first tick
@@ -184,7 +160,7 @@ struct RunSummary {
   std::int64_t work_max_ns = 0, tick_max_ns = 0;
   std::uint64_t clamped_ticks = 0;  // ticks with a torque clamped to its effort limit
   bool activation_refused = false;
-  TransitionLog transitions;
+  safety::TransitionLog transitions;
   safety::SupervisorState final_state = safety::SupervisorState::init;
 };
 
@@ -203,9 +179,7 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
   DriveBus& drives = computer.drives();
   std::uint64_t streak = 0;
   std::int64_t t0 = 0;
-  safety::Supervisor supervisor;
-  safety::CycleFacts facts;
-  facts.drives_commanded = true;  // the master walks every drive to operation enabled
+  rt::CycleContext context;
   std::uint64_t overruns_before = 0;
   clock.start();
   while (!g_stop.load(std::memory_order_relaxed) && !sensors.stop_requested() &&
@@ -222,8 +196,13 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
     // over its first frames.
     const bool inputs_ready =
         sensors.has_imu() && sensors.has_start() && human.usable_samples() >= kPersonSamplesBeforeStart;
+    context.inputs_ready = inputs_ready;
+    context.person_fresh = human.fresh();
+    context.overrun = clock.statistics().overruns != overruns_before;
+    overruns_before = clock.statistics().overruns;
     if (s.active_at < 0 && !(ready && inputs_ready && !s.activation_refused)) {
       (void)drives.send(t, nullptr, now);
+      computer.supervise_idle(context);
     } else {
       for (int j = 0; j < S::Robot::n_joints; ++j) {
         in->q_robot.s(j) = drives.position(static_cast<std::size_t>(j));
@@ -254,16 +233,13 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
       const double person_age =
           std::min(static_cast<double>(human.cycles_since_new()) * clock.period_ns() * 1e-9, loop.human_state_max_age_s);
       estimates->update(imu.R_IB, imu.omega_B, fz, person_age, *in);
-      const CycleResult r = computer.step(Phase::run, now, *in, t);
+      const CycleResult r = computer.step(Phase::run, now, *in, t, context);
       if (!computer.active()) {
         s.activation_refused = true;
         s.active_at = -1;
       } else {
         ++s.ticks;
         const bool ok = r.tick == control::TickStatus::ok;
-        facts.tick_ok = ok;
-        facts.torques_clamped = r.torques_clamped;
-        facts.outputs_finite = computer.outputs().wrenches.allFinite() && std::isfinite(computer.outputs().psi);
         s.failed_ticks += !ok;
         streak = ok ? 0 : streak + 1;
         if (streak > s.longest_failure_streak) s.longest_failure_streak = streak;
@@ -277,24 +253,14 @@ RunSummary run_controller(const Options& o, Computer& computer, platform::Transp
         sensors.send_report(*report, s.cycles, now);
       }
     }
-    facts.drives_enabled = ready;
-    facts.drive_fault = drive_lost(drives);
-    facts.inputs_ready = inputs_ready;
-    facts.controller_active = s.active_at >= 0;
-    facts.person_ok = human.fresh();
-    facts.overrun = clock.statistics().overruns != overruns_before;
-    overruns_before = clock.statistics().overruns;
-    const safety::Transition transition = supervisor.step(facts);
-    if (transition.changed) s.transitions.add(s.cycles, transition);
-    // The reaction wired so far: the references held outside collaboration.
-    computer.controller().hold_references(supervisor.state() != safety::SupervisorState::collaborate);
     events.collect(drives, s.cycles);
     const std::int64_t work = platform::PeriodicClock::now_ns() - now;
     if (work > s.work_max_ns) s.work_max_ns = work;
     ++s.cycles;
   }
   s.clamped_ticks = computer.clamp().clamped_ticks();
-  s.final_state = supervisor.state();
+  s.transitions = computer.transitions();
+  s.final_state = computer.supervisor().state();
   return s;
 }
 
@@ -308,13 +274,13 @@ void report(const Options& o, const RunSummary& s, const platform::ClockStatisti
             << " with a torque clamped to its limit; " << s.fault_cycles
             << " cycles with a drive in fault\n";
   print_clock(std::cout, c, s.work_max_ns, events);
-  std::cout << "  supervisor (references held outside collaborate; the rest of the ladder not yet): ";
-  for (std::size_t i = 0; i < s.transitions.count; ++i) {
-    const auto& e = s.transitions.entries[i];
+  std::cout << "  supervisor: ";
+  for (std::size_t i = 0; i < s.transitions.size(); ++i) {
+    const auto& e = s.transitions[i];
     std::cout << (i ? "; " : "") << safety::to_string(e.transition.from) << " -> " << safety::to_string(e.transition.to)
               << " at cycle " << e.cycle << " (" << safety::to_string(e.transition.cause) << ")";
   }
-  if (s.transitions.dropped > 0) std::cout << "; " << s.transitions.dropped << " more";
+  if (s.transitions.dropped() > 0) std::cout << "; " << s.transitions.dropped() << " more";
   std::cout << "; final state " << safety::to_string(s.final_state) << "\n";
   std::cout << "  robot sensors: " << sensors.imu_samples() << " IMU samples, " << sensors.rejected()
             << " datagrams rejected, " << sensors.reports_dropped() << " reports dropped\n";

@@ -68,6 +68,22 @@ class CollaborativeController {
   // the person again.
   void hold_references(bool hold) noexcept { hold_references_ = hold; }
   bool references_held() const noexcept { return hold_references_; }
+  // The person's grasps out of the problem (the supervisor's hold_alone: the person let go):
+  // their wrenches driven to zero with no compression asked, the robot holding the box alone
+  // where it was when they let go. Off: the person's hands carry it again.
+  void release_person_grasps(bool release) noexcept {
+    if (release && !grasps_released_) p_object_held_ = p_object_des_last_;
+    grasps_released_ = release;
+  }
+  bool person_grasps_released() const noexcept { return grasps_released_; }
+  // The references and the box's desired pose following the robot's own hands and the box
+  // where they are (psi advanced toward the measured hands; the box's pose error zero): the
+  // robot yields to whoever moves the box, as the supervisor's safe hold and fault ask when
+  // the person's data cannot be trusted or a drive is lost. Overrides hold_references().
+  void follow_own_hands(bool follow) noexcept { follow_own_hands_ = follow; }
+  bool follows_own_hands() const noexcept { return follow_own_hands_; }
+  // The next solve starts cold (without the last tick's active set).
+  void drop_warm_start() noexcept { warm_ = false; }
   bool active() const noexcept { return active_; }
   const Parameters& parameters() const noexcept { return p_; }
   Solver& solver() noexcept { return solver_; }
@@ -100,7 +116,7 @@ class CollaborativeController {
               p.robot_posture_momentum_gain >= 0.0 &&
               p.torque_weight_robot >= 0.0 && p.torque_weight_human >= 0.0 &&
               p.human_foot_wrench_weight >= 0.0 && p.wrench_regularization > 0.0 &&
-              p.pinv_damping > 0.0 && p.qp_failure_hold_ticks >= 0;
+              p.pinv_damping > 0.0 && p.qp_failure_hold_ticks >= 0 && p.released_grasp_weight >= 0.0;
     for (const auto& c : p.cones)
       ok = ok && c.friction > 0.0 && c.torsional_friction >= 0.0 && c.min_normal_force >= 0.0 &&
            c.x_min < c.x_max && c.y_min < c.y_max;
@@ -195,6 +211,9 @@ class CollaborativeController {
   bool configured_ = false;
   bool active_ = false;
   bool hold_references_ = false;
+  bool grasps_released_ = false;
+  bool follow_own_hands_ = false;
+  Eigen::Vector3d p_object_des_last_ = Eigen::Vector3d::Zero(), p_object_held_ = Eigen::Vector3d::Zero();
   bool warm_ = false;
   int failed_ticks_ = 0;
   static constexpr int anchor_k_ = first_robot_foot();
@@ -248,7 +267,7 @@ ControllerStatus CollaborativeController<S>::configure(const Parameters& p, Cloc
   p_ = p;
   clock_ = clock;
   if (!advancement_.configure(p.postures, p.n_postures, p.advancement_gain,
-                              p.advancement_max_step))
+                              p.advancement_max_step, p.advancement_catch_up_rate))
     return ControllerStatus::bad_parameters;
   for (int i = 0; i < nc; ++i) {
     contact_cone(p.cones[i], cone_C_[i], cone_d_[i]);
@@ -398,12 +417,18 @@ void CollaborativeController<S>::advance(Outputs& out) noexcept {
   for (int hp = 0; hp < 2; ++hp) {
     const auto [r, m] = p_.hand_pairs[hp];
     if (r < 0) continue;
+    if (follow_own_hands_) {
+      const int kr = local_index(r);
+      p_des.template segment<3>(3 * hp) = robot_.X_IC[kr].translation();
+      p_dot_des.template segment<3>(3 * hp) = robot_.J.template block<3, Robot::nv>(6 * kr, 0) * nu_robot_;
+      continue;
+    }
     const int km = local_index(m);
     p_des.template segment<3>(3 * hp) = human_.X_IC[km].translation() + hand_offset_[hp];
     p_dot_des.template segment<3>(3 * hp) =
         human_.J.template block<3, Human::nv>(6 * km, 0) * nu_human_;
   }
-  if (hold_references_) advancement_.hold();
+  if (hold_references_ && !follow_own_hands_) advancement_.hold();
   else advancement_.step(a, p, p_des, p_dot_des, p_.period);
   s_des_ = advancement_.desired(advancement_.psi());
   s_dot_des_ = advancement_.desired_rate();
@@ -457,6 +482,11 @@ void CollaborativeController<S>::assemble_cost(const Inputs& in) noexcept {
         p_.human_foot_wrench_weight * in.shoe_wrenches.template segment<6>(6 * shoe);
     ++shoe;
   }
+  if (grasps_released_)
+    for (int k = 0; k < ncH; ++k) {
+      const int i = Sizes::human_contacts[k];
+      if (is_grasp_[i]) H.template block<6, 6>(6 * i, 6 * i).diagonal().array() += p_.released_grasp_weight;
+    }
   H.diagonal().array() += p_.wrench_regularization;
 }
 
@@ -486,14 +516,38 @@ void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) 
   tasks::human_momentum(human_, in.human_momentum_rate, Sizes::human_contacts, g_I,
                         A.template middleRows<6>(kHumanMomentumRow),
                         b.template segment<6>(kHumanMomentumRow));
+  // A person who let go is no longer coupled to the box and the robot: their momentum
+  // says nothing the robot's torques depend on, and held as an equality with their hands'
+  // wrenches at zero it can admit no wrench within their feet's cones (a person leaning on
+  // the box when they let go). The rows become 0 = 0.
+  if (grasps_released_) {
+    A.template middleRows<6>(kHumanMomentumRow).setZero();
+    b.template segment<6>(kHumanMomentumRow).setZero();
+  }
 
   // Object: toward the pose the person's hands carry it to, orientation held.
-  const Eigen::Vector3d p_IO_des = human_hands_midpoint() + p_object_offset_;
+  // Released: held where it was when the person let go.
+  // Following its own hands: where the box is (no pose error to push against).
+  const Eigen::Vector3d p_IO_des =
+      grasps_released_ ? p_object_held_
+      : follow_own_hands_ ? Eigen::Vector3d(in.q_object.p_IB)
+                          : Eigen::Vector3d(human_hands_midpoint() + p_object_offset_);
+  const Eigen::Vector3d v_IO_des = grasps_released_ ? Eigen::Vector3d::Zero()
+                                   : follow_own_hands_ ? Eigen::Vector3d(in.nu_object.template head<3>())
+                                                       : human_hands_velocity();
+  p_object_des_last_ = p_IO_des;
   const tasks::ObjectPoseGains object_gains{p_.object_kp, p_.object_kd};
   const tasks::ObjectPoseErrors e = tasks::object_pose(
-      obj_, in.q_object.R_IB, in.nu_object, p_IO_des, human_hands_velocity(), R_object_des_,
+      obj_, in.q_object.R_IB, in.nu_object, p_IO_des, v_IO_des, R_object_des_,
       object_gains, is_grasp_, g_I, A.template middleRows<6>(kObjectPoseRow),
       b.template segment<6>(kObjectPoseRow));
+  // Released: the robot's grasps hold the handles at points (the scenario's `hold: point`),
+  // which can hold the box's position but not turn it about the line between them, so the
+  // orientation rows become 0 = 0 and the box hangs from the robot's hands.
+  if (grasps_released_) {
+    A.template middleRows<3>(kObjectPoseRow + 3).setZero();
+    b.template segment<3>(kObjectPoseRow + 3).setZero();
+  }
   out.p_object_des = p_IO_des;
   out.object_position_error = e.e_p;
   out.object_orientation_error = e.e_R;
@@ -514,6 +568,11 @@ void CollaborativeController<S>::assemble_cones() noexcept {
     auto rows = A.template block<kConeRows, 6>(kConeRows * i, 6 * i);
     rotate_cone(cone_C_[i], R_IC, rows);
     problem_.u.template segment<kConeRows>(kConeRows * i) = cone_d_[i];
+    // A released grasp asks no compression (row 16: the minimum normal force); the cost
+    // drives its wrench to zero. (Held at zero by row 16 from both sides, the friction rows
+    // meet at the cone's apex, linearly dependent, and the active set reports infeasible.)
+    const bool released = grasps_released_ && is_grasp_[i] && S::contacts[i].agent == Agent::human;
+    if (released) problem_.u(kConeRows * i + 16) = 0.0;
   }
 }
 

@@ -78,13 +78,21 @@ struct ControllerParameters {
   // Trajectory advancement.
   double advancement_gain = scenario::defaults::advancement_gain[0];          // K_track
   double advancement_max_step = scenario::defaults::advancement_max_step[0];  // largest change of psi in one tick
+  // After the supervisor held the references, psi catches up with the person at most this
+  // fast (1/s; the lift's sweep of 16 takes 3 s, 10/s at its fastest).
+  double advancement_catch_up_rate = 10.0;
   int n_postures = 0;                   // n_ref + 1 reference postures
   std::array<RobotJoints, kMaxPostures> postures{};
   // Robot hand (contact index) that follows which human hand (contact index).
   std::array<std::array<int, 2>, 2> hand_pairs{{{-1, -1}, {-1, -1}}};
 
-  // Failure handling until the supervisor exists: ticks to hold the last torques.
+  // The first rung of the supervisor's ladder (safety/supervisor.hpp): ticks to hold the
+  // last torques when the QP fails, before zero.
   int qp_failure_hold_ticks = 10;
+  // With the person's grasps released (the supervisor's hold_alone): the weight that drives
+  // their wrenches to zero in the cost, against the torque terms' (1e3 left 13 N on the
+  // person's hands).
+  double released_grasp_weight = 1e6;
 };
 
 }  // namespace ergolift::control

@@ -31,10 +31,15 @@ class TrajectoryAdvancement {
   using TaskVector = Eigen::Matrix<double, NTask, 1>;
 
   // Postures s_0 ... s_{n-1}; psi ranges over [0, n - 1].
+  // After a hold, psi catches up with the person at no more than `catch_up_rate` (1/s)
+  // until the step it asks for is within that rate again.
   bool configure(const std::array<Joints, MaxPostures>& postures, int n_postures, double gain,
-                 double max_step) noexcept {
-    if (n_postures < 1 || n_postures > MaxPostures || !(gain >= 0.0) || !(max_step > 0.0))
+                 double max_step, double catch_up_rate = 10.0) noexcept {
+    if (n_postures < 1 || n_postures > MaxPostures || !(gain >= 0.0) || !(max_step > 0.0) ||
+        !(catch_up_rate > 0.0))
       return false;
+    catch_up_rate_ = catch_up_rate;
+    catching_up_ = false;
     postures_ = postures;
     n_ = n_postures;
     gain_ = gain;
@@ -73,8 +78,14 @@ class TrajectoryAdvancement {
 
   Joints desired_rate() const noexcept { return delta(psi_) * psi_dot_; }
 
-  // One tick with the references held where they are (the supervisor's hold): psi stays.
-  void hold() noexcept { psi_dot_ = 0.0; }
+  // One tick with the references held where they are (the supervisor's hold): psi stays,
+  // and the ticks after the hold catch up gently (a jump of the references to where the
+  // person went meanwhile would saturate the drives).
+  void hold() noexcept {
+    psi_dot_ = 0.0;
+    catching_up_ = true;
+  }
+  bool catching_up() const noexcept { return catching_up_; }
 
   // One tick: the tangent a = dp/dpsi of the hands' positions p along the path at psi,
   // their desired positions and velocities. Returns psi_dot.
@@ -89,7 +100,12 @@ class TrajectoryAdvancement {
     const double aa = a.squaredNorm();
     double rate = aa > 1e-12 ? a.dot(p_dot_star) / aa : 0.0;  // a† p_dot*
     if (!std::isfinite(rate)) rate = 0.0;
-    const double step = std::clamp(rate * dt, -max_step_, max_step_);
+    double step = std::clamp(rate * dt, -max_step_, max_step_);
+    if (catching_up_) {
+      const double limit = catch_up_rate_ * dt;
+      if (std::abs(step) <= limit) catching_up_ = false;
+      step = std::clamp(step, -limit, limit);
+    }
     const double next = std::clamp(psi_ + step, 0.0, psi_max());
     psi_dot_ = (next - psi_) / dt;
     psi_ = next;
@@ -103,6 +119,8 @@ class TrajectoryAdvancement {
   double max_step_ = 0.5;
   double psi_ = 0.0;
   double psi_dot_ = 0.0;
+  double catch_up_rate_ = 10.0;
+  bool catching_up_ = false;
 };
 
 }  // namespace ergolift::control

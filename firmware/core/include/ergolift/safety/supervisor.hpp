@@ -7,17 +7,27 @@
 //   init ──drives commanded──▶ enabling ──enabled, inputs ready, controller active──▶ hold
 //   hold ──hold_ticks in hold without a fault engaging──▶ collaborate
 //   hold | collaborate ──a watched fault persists──▶ safe_hold ──recover_ticks clear──▶ hold
-//   any ──a drive in fault──▶ fault (latched)
+//   hold | collaborate | safe_hold ──the person's hands unloaded──▶ hold_alone
+//   hold_alone ──the person's hands loaded again, recover_ticks clear──▶ hold
+//   any ──a drive lost──▶ fault (latched)
+//
+// No state cuts the torques: a humanoid holding a box falls, and the box with it. Outside
+// collaborate the references are held (psi frozen: the robot keeps its posture with the
+// box); in hold_alone the person's grasps also leave the problem (the robot holds the box
+// alone); in fault the controller goes on with every drive that still answers, the
+// references held, and nothing returns to collaboration.
 //
 // The watched faults, each with the ticks it must persist: fresh feedback missing from the
-// drives (feedback_lost_ticks), the person's data stale or invalid (person_stale_ticks), the
-// tick not ok (qp_failure_ticks), a torque clamped to its limit (clamp_ticks), an overrun
-// (overrun_ticks); an output that is not finite at once.
+// drives (feedback_lost_ticks), the person's data stale (person_stale_ticks) or invalid
+// (person_invalid_ticks), the tick not ok (qp_failure_ticks), a torque clamped to its limit
+// (clamp_ticks), an overrun (overrun_ticks), an encoder reading its velocity cannot explain
+// (encoder_ticks); an output that is not finite at once; the person's hands carrying none
+// of the box (release_ticks).
 #include <cstdint>
 
 namespace ergolift::safety {
 
-enum class SupervisorState : std::uint8_t { init = 0, enabling, hold, collaborate, safe_hold, fault };
+enum class SupervisorState : std::uint8_t { init = 0, enabling, hold, collaborate, safe_hold, hold_alone, fault };
 enum class SupervisorCause : std::uint8_t {
   none = 0,
   drives_commanded,
@@ -31,6 +41,10 @@ enum class SupervisorCause : std::uint8_t {
   torque_clamps,
   output_not_finite,
   overruns,
+  person_invalid,
+  encoder_implausible,
+  person_released,
+  person_loaded,
 };
 
 // What the loop knows at the end of one cycle.
@@ -40,11 +54,14 @@ struct CycleFacts {
   bool drive_fault = false;        // a drive in its fault state
   bool inputs_ready = false;       // the robot's sensors and the person's data are in
   bool controller_active = false;
-  bool person_ok = true;           // the person's newest sample is fresh and valid
+  bool person_ok = true;           // the person's newest sample is fresh
+  bool person_valid = true;        // and finite and within range
+  bool person_loaded = true;       // the person's hands carry their part of the box
   bool tick_ok = true;             // the controller's tick (when active) was ok
   bool outputs_finite = true;
   int torques_clamped = 0;
   bool overrun = false;            // this cycle's work ended past the next deadline
+  int encoders_implausible = 0;    // joints whose position jumped more than their velocity explains
 };
 
 // Ticks each fault must persist before it engages the reaction (1 ms ticks).
@@ -58,6 +75,9 @@ struct SupervisorParameters {
   int qp_failure_ticks = 5;
   int clamp_ticks = 20;
   int overrun_ticks = 3;
+  int person_invalid_ticks = 1;  // NaN or out of range: at once (the tick runs on the last valid sample)
+  int encoder_ticks = 3;         // a single spike is replaced by the prediction; a streak is not
+  int release_ticks = 30;        // the person's hands unloaded before the robot holds the box alone
   int recover_ticks = 200;       // in safe_hold with every fact clear, before holding again
 };
 
@@ -89,18 +109,28 @@ class Supervisor {
           break;
         case SupervisorState::hold:
         case SupervisorState::collaborate:
+          if (released_ >= p_.release_ticks) {
+            state_ = SupervisorState::hold_alone, cause = SupervisorCause::person_released;
+            break;
+          }
           cause = watched_fault();
           if (cause != SupervisorCause::none) state_ = SupervisorState::safe_hold;
           else if (state_ == SupervisorState::hold && in_state_ + 1 >= p_.hold_ticks)
             state_ = SupervisorState::collaborate, cause = SupervisorCause::hold_settled;
           break;
         case SupervisorState::safe_hold:
-          if (clear_ >= p_.recover_ticks) state_ = SupervisorState::hold, cause = SupervisorCause::recovered;
+          if (released_ >= p_.release_ticks) state_ = SupervisorState::hold_alone, cause = SupervisorCause::person_released;
+          else if (clear_ >= p_.recover_ticks) state_ = SupervisorState::hold, cause = SupervisorCause::recovered;
+          break;
+        case SupervisorState::hold_alone:
+          if (loaded_ >= p_.recover_ticks && clear_ >= p_.recover_ticks)
+            state_ = SupervisorState::hold, cause = SupervisorCause::person_loaded;
           break;
         case SupervisorState::fault:
           break;
       }
     }
+    collaborated_ = collaborated_ || state_ == SupervisorState::collaborate;
     Transition t;
     t.changed = state_ != from;
     t.from = from;
@@ -111,6 +141,19 @@ class Supervisor {
   }
 
   [[nodiscard]] SupervisorState state() const noexcept { return state_; }
+  // What the controller does in the current state.
+  [[nodiscard]] bool references_held() const noexcept { return state_ != SupervisorState::collaborate; }
+  [[nodiscard]] bool person_grasps_released() const noexcept { return state_ == SupervisorState::hold_alone; }
+  // In hold, safe_hold and fault the references follow the robot's own hands rather than
+  // stay frozen: a person still holding the box moves it, and a robot frozen against them
+  // saturates its drives and falls (measured: the up-and-down motion, lowering, lost a foot
+  // within 0.6 s of a 50 ms stop of the person's data with frozen references). In
+  // hold_alone nobody else holds the box, and the references stay where they are; in the
+  // first hold, before any collaboration, the person stands still and they are held.
+  [[nodiscard]] bool references_follow_robot() const noexcept {
+    return (state_ == SupervisorState::hold && collaborated_) || state_ == SupervisorState::safe_hold ||
+           state_ == SupervisorState::fault;
+  }
   [[nodiscard]] const SupervisorParameters& parameters() const noexcept { return p_; }
 
  private:
@@ -119,13 +162,19 @@ class Supervisor {
     const bool running = f.controller_active;
     feedback_lost_ = running && !f.drives_enabled ? feedback_lost_ + 1 : 0;
     person_bad_ = running && !f.person_ok ? person_bad_ + 1 : 0;
+    person_invalid_ = running && !f.person_valid ? person_invalid_ + 1 : 0;
+    encoder_bad_ = running && f.encoders_implausible > 0 ? encoder_bad_ + 1 : 0;
+    // Unloaded hands count only on valid, fresh data (stale data says nothing about them).
+    released_ = running && f.person_ok && f.person_valid && !f.person_loaded ? released_ + 1 : 0;
+    loaded_ = running && f.person_loaded ? loaded_ + 1 : 0;
     tick_failed_ = running && !f.tick_ok ? tick_failed_ + 1 : 0;
     clamped_ = f.torques_clamped > 0 ? clamped_ + 1 : 0;
     overruns_ = f.overrun ? overruns_ + 1 : 0;
     not_finite_ = !f.outputs_finite;
     // Clear: nothing wrong now but the drives' feedback and the clock, whose single misses
     // (two loops on their own clocks drifting in phase) are clear while short of their streaks.
-    const bool clear = !f.drive_fault && (!running || (f.person_ok && f.tick_ok)) && f.outputs_finite &&
+    const bool clear = !f.drive_fault && (!running || (f.person_ok && f.person_valid && f.tick_ok)) &&
+                       f.outputs_finite && f.encoders_implausible == 0 &&
                        f.torques_clamped == 0 && feedback_lost_ < p_.feedback_lost_ticks &&
                        overruns_ < p_.overrun_ticks;
     clear_ = clear ? clear_ + 1 : 0;
@@ -135,7 +184,9 @@ class Supervisor {
     if (not_finite_) return SupervisorCause::output_not_finite;
     if (feedback_lost_ >= p_.feedback_lost_ticks) return SupervisorCause::feedback_lost;
     if (tick_failed_ >= p_.qp_failure_ticks) return SupervisorCause::tick_failures;
+    if (person_invalid_ >= p_.person_invalid_ticks) return SupervisorCause::person_invalid;
     if (person_bad_ >= p_.person_stale_ticks) return SupervisorCause::person_stale;
+    if (encoder_bad_ >= p_.encoder_ticks) return SupervisorCause::encoder_implausible;
     if (clamped_ >= p_.clamp_ticks) return SupervisorCause::torque_clamps;
     if (overruns_ >= p_.overrun_ticks) return SupervisorCause::overruns;
     return SupervisorCause::none;
@@ -145,7 +196,9 @@ class Supervisor {
   SupervisorState state_ = SupervisorState::init;
   int in_state_ = 0;
   int feedback_lost_ = 0, person_bad_ = 0, tick_failed_ = 0, clamped_ = 0, overruns_ = 0, clear_ = 0;
+  int person_invalid_ = 0, encoder_bad_ = 0, released_ = 0, loaded_ = 0;
   bool not_finite_ = false;
+  bool collaborated_ = false;
 };
 
 inline const char* to_string(SupervisorState s) noexcept {
@@ -155,6 +208,7 @@ inline const char* to_string(SupervisorState s) noexcept {
     case SupervisorState::hold: return "hold";
     case SupervisorState::collaborate: return "collaborate";
     case SupervisorState::safe_hold: return "safe_hold";
+    case SupervisorState::hold_alone: return "hold_alone";
     case SupervisorState::fault: return "fault";
   }
   return "?";
@@ -167,13 +221,17 @@ inline const char* to_string(SupervisorCause c) noexcept {
     case SupervisorCause::started: return "drives enabled, inputs ready, controller active";
     case SupervisorCause::hold_settled: return "hold settled";
     case SupervisorCause::recovered: return "recovered";
-    case SupervisorCause::drive_fault: return "a drive in fault";
+    case SupervisorCause::drive_fault: return "a drive lost (fault, EMCY, heartbeat or bus off)";
     case SupervisorCause::feedback_lost: return "drives' feedback lost";
     case SupervisorCause::person_stale: return "person's data stale or invalid";
     case SupervisorCause::tick_failures: return "controller ticks failing";
     case SupervisorCause::torque_clamps: return "torques clamped to their limits";
     case SupervisorCause::output_not_finite: return "an output not finite";
     case SupervisorCause::overruns: return "overruns";
+    case SupervisorCause::person_invalid: return "person's data not finite or out of range";
+    case SupervisorCause::encoder_implausible: return "an encoder jumping more than its velocity explains";
+    case SupervisorCause::person_released: return "the person's hands let go of the box";
+    case SupervisorCause::person_loaded: return "the person's hands carry the box again";
   }
   return "?";
 }
