@@ -29,3 +29,10 @@ add_executable(sim_planned_postures_test planned_postures_test.cpp)
 target_link_libraries(sim_planned_postures_test PRIVATE ergolift_sim_loop ergolift_plan_command GTest::gtest_main)
 target_compile_definitions(sim_planned_postures_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
 gtest_discover_tests(sim_planned_postures_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The fault suite: every fault of `ergolift sim --inject` in both motions, with the robot
+# computer and its supervisor in the loop.
+add_executable(sim_fault_injection_test fault_injection_test.cpp)
+target_link_libraries(sim_fault_injection_test PRIVATE ergolift_sim_loop GTest::gtest_main)
+target_compile_definitions(sim_fault_injection_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
+gtest_discover_tests(sim_fault_injection_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -40,9 +40,21 @@ std::size_t SimulatedDrives::power_on(platform::Transport& t, std::int64_t now_n
 void SimulatedDrives::set_joints(const Eigen::Ref<const Eigen::VectorXd>& s,
                                  const Eigen::Ref<const Eigen::VectorXd>& s_dot) {
   auto& drives = group_.drives();
-  for (std::size_t j = 0; j < drives.size(); ++j)
-    drives[j].set_joint_state(s(static_cast<Eigen::Index>(j)), s_dot(static_cast<Eigen::Index>(j)),
-                              measured_torque_[j]);
+  position_.resize(drives.size());
+  velocity_.resize(drives.size());
+  for (std::size_t j = 0; j < drives.size(); ++j) {
+    position_[j] = s(static_cast<Eigen::Index>(j));
+    velocity_[j] = s_dot(static_cast<Eigen::Index>(j));
+    drives[j].set_joint_state(position_[j], velocity_[j], measured_torque_[j]);
+  }
+}
+
+void SimulatedDrives::inject_fault(std::size_t j, std::uint16_t error_code, std::int64_t now_ns) {
+  group_.drives().at(j).inject_fault(error_code, now_ns, frames_);
+}
+
+void SimulatedDrives::offset_position(std::size_t j, double offset) {
+  group_.drives().at(j).set_joint_state(position_.at(j) + offset, velocity_.at(j), measured_torque_.at(j));
 }
 
 std::size_t SimulatedDrives::take(platform::Transport& t, std::int64_t now_ns) {

@@ -11,6 +11,7 @@
 
 #include "ergolift/scenario/scenario.hpp"
 #include "ergolift/scenario/atomic_file.hpp"
+#include "ergolift/sim/fault_injection.hpp"
 #include "ergolift/sim/simulation.hpp"
 
 namespace ergolift::sim {
@@ -49,6 +50,7 @@ constexpr const char* kUsage =
     "                     [--realtime [--human none|state|suit] [--human-rate HZ]]]\n"
     "                    [--base truth|estimate [--imu-noise RAD,RAD_S]] [--box truth|estimate]\n"
     "                    [--record-trace DIR] [--log-every N] [--no-plots]\n"
+    "                    [--inject FAULT@TIME[,FAULT@TIME...]]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
     "  kinematically driven person; writes DIR/log.csv, DIR/log.mcap (ROS 2 messages),\n"
     "  DIR/report.json, DIR/references.yaml (the robot's reference postures, written before\n"
@@ -62,6 +64,9 @@ constexpr const char* kUsage =
     "  --human publishes the person over DDS at --human-rate (default 100 Hz): their true\n"
     "  state as `ergolift stream` does (state), or what the suit and shoes measure (suit: ROS 2\n"
     "  sensor_msgs/Imu and geometry_msgs/WrenchStamped, for `ergolift stream --input dds`).\n"
+    "  --inject (with --drives memory) injects faults into the run at their times, e.g.\n"
+    "  let_go:one@2.5,person_stop:1@3 (the list: host/sim/loop/README.md); the report gives the\n"
+    "  robot computer's supervisor's transitions and its final state.\n"
     "  Exit status 1\n"
     "  when the lift fails (robot falls, box drops, QP fails persistently), 2 on bad input\n"
     "  or when the plots cannot be made.\n";
@@ -170,6 +175,9 @@ bool read_run_option(Arguments& args, SimOptions& opt) {
     opt.drives = args.value();
     if (opt.drives != "none" && opt.drives != "memory" && opt.drives.rfind("udp:", 0) != 0)
       throw ergolift::InputError("--drives: '" + opt.drives + "' is none, memory or udp:LOCAL:PEER");
+  } else if (a == "--inject") {
+    opt.inject = args.value();
+    (void)parse_faults(opt.inject);  // the error names the entry before anything runs
   } else if (a == "--box") {
     opt.box = args.value();
     if (opt.box != "truth" && opt.box != "estimate")
@@ -303,6 +311,17 @@ std::string report_json(const SimReport& r) {
     << ", " << num(r.human_hand_height[1]) << "]},\n"
     << "  \"advancement_gain\": " << num(r.advancement_gain) << ",\n";
   if (r.torque_clamped_ticks > 0) o << "  \"torque_clamped_ticks\": " << r.torque_clamped_ticks << ",\n";
+  if (!r.supervisor_final_state.empty()) {
+    o << "  \"supervisor\": {\"inject\": " << quoted(r.inject) << ", \"final_state\": " << quoted(r.supervisor_final_state)
+      << ", \"can_frames_lost\": " << r.can_frames_lost << ", \"encoder_readings_replaced\": " << r.encoder_readings_replaced
+      << ", \"transitions\": [";
+    for (std::size_t i = 0; i < r.supervisor_events.size(); ++i) {
+      const auto& e = r.supervisor_events[i];
+      o << (i ? ", " : "") << "{\"time_s\": " << num(e.time) << ", \"from\": " << quoted(e.from) << ", \"to\": " << quoted(e.to)
+        << ", \"cause\": " << quoted(e.cause) << "}";
+    }
+    o << "]},\n";
+  }
   if (r.realtime)
     o << "  \"realtime\": {\"periods\": " << r.realtime_periods << ", \"overruns\": " << r.realtime_overruns
       << ", \"missed_deadlines\": " << r.realtime_missed_deadlines
@@ -350,6 +369,15 @@ std::string report_summary(const SimReport& r) {
   if (r.torque_clamped_ticks > 0)
     add("  robot torques clamped to the drives' limits in %llu ticks\n",
         static_cast<unsigned long long>(r.torque_clamped_ticks));
+  if (!r.supervisor_final_state.empty()) {
+    if (!r.inject.empty()) t += "  faults injected: " + r.inject + "\n";
+    t += "  supervisor:";
+    for (const auto& e : r.supervisor_events) {
+      if (e.to == "enabling" || (e.to == "hold" && e.from == "enabling")) continue;
+      add(" %s -> %s at %.3f s (%s);", e.from.c_str(), e.to.c_str(), e.time, e.cause.c_str());
+    }
+    t += " final state " + r.supervisor_final_state + "\n";
+  }
   if (r.joint_limit_excess_max > 0.0)
     add("  robot joints up to %.3f rad beyond their position limits (%s at t = %.2f s; no hard stops in the simulation)\n",
         r.joint_limit_excess_max, r.joint_limit_excess_joint.c_str(), r.joint_limit_excess_time);

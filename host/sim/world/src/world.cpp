@@ -394,3 +394,28 @@ std::vector<FootContact> World::robot_feet() const {
 }
 
 }  // namespace ergolift::sim
+
+namespace ergolift::sim {
+
+void World::release_grasp(int g) {
+  if (g < 0 || g >= static_cast<int>(grasps_.size())) throw std::invalid_argument("release_grasp: no grasp " + std::to_string(g));
+  m_->eq_active[grasps_[static_cast<std::size_t>(g)].equality] = 0;
+}
+
+double World::object_mass() const {
+  double m = 0.0;
+  for (int b : object_.body) m += m_->body_mass[b];
+  return m;
+}
+
+void World::set_object_mass(double mass) {
+  if (!(mass > 0.0)) throw std::invalid_argument("set_object_mass: " + std::to_string(mass) + " kg is not a mass");
+  const double scale = mass / object_mass();
+  for (int b : object_.body) {
+    m_->body_mass[b] *= scale;
+    for (int i = 0; i < 3; ++i) m_->body_inertia[3 * b + i] *= scale;
+  }
+  // The step reads body_mass and body_inertia directly (mj_setConst would reset the state).
+}
+
+}  // namespace ergolift::sim

@@ -36,6 +36,10 @@ class SimulatedDrives {
   std::size_t answer(platform::Transport& t, std::int64_t now_ns);
 
   [[nodiscard]] double applied_torque(std::size_t j) const { return group_.drives()[j].commanded_torque(); }
+  // Faults: joint j's drive in fault with an EMCY (sent with the next answer); joint j's
+  // encoder reading `offset` rad off in the TPDOs of the next SYNC (set after set_joints).
+  void inject_fault(std::size_t j, std::uint16_t error_code, std::int64_t now_ns);
+  void offset_position(std::size_t j, double offset);
   [[nodiscard]] std::size_t joint_count() const { return group_.drives().size(); }
   [[nodiscard]] SimulatedDriveGroup& group() { return group_; }
 
@@ -43,6 +47,7 @@ class SimulatedDrives {
   std::size_t send_all(platform::Transport& t);
   SimulatedDriveGroup group_;  // drive j is the controller's joint j
   std::vector<double> measured_torque_;  // what the drives report: the torque they applied
+  std::vector<double> position_, velocity_;  // the joint state set last
   SimulatedDrive::Frames frames_;
 };
 

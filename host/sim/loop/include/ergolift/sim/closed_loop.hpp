@@ -22,6 +22,7 @@
 #include "ergolift/sim/closed_loop_measures.hpp"
 #include "ergolift/sim/closed_loop_setup.hpp"
 #include "ergolift/sim/closed_loop_stepper.hpp"
+#include "ergolift/sim/fault_injector.hpp"
 #include "ergolift/sim/person_broadcast.hpp"
 #include "ergolift/sim/person_driver.hpp"
 #include "ergolift/sim/reference_sources.hpp"
@@ -29,6 +30,31 @@
 #include "ergolift/sim/simulation.hpp"
 
 namespace ergolift::sim {
+
+// The robot computer's supervisor and checks (--drives memory), into the report. The run's
+// first tick is the robot computer's first run cycle after the enabling cycles.
+template <class S>
+void supervisor_into_report(RobotComputerLink<S>& link, double dt, SimReport& report) {
+  const auto& computer = *link.computer();
+  const auto& log = computer.transitions();
+  // Cycles before the first run cycle (the drives' enabling) have no time in the run.
+  std::uint64_t first_run = 0;
+  for (std::size_t i = 0; i < log.size(); ++i)
+    if (log[i].transition.to == safety::SupervisorState::hold && log[i].transition.cause == safety::SupervisorCause::started)
+      first_run = log[i].cycle;
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    const auto& e = log[i];
+    SupervisorEvent ev;
+    ev.time = e.cycle >= first_run ? static_cast<double>(e.cycle - first_run) * dt : 0.0;
+    ev.from = safety::to_string(e.transition.from);
+    ev.to = safety::to_string(e.transition.to);
+    ev.cause = safety::to_string(e.transition.cause);
+    report.supervisor_events.push_back(ev);
+  }
+  report.supervisor_final_state = safety::to_string(computer.supervisor().state());
+  report.encoder_readings_replaced = computer.encoder_check().replaced();
+  if (link.lossy()) report.can_frames_lost = link.lossy()->lost();
+}
 
 template <class S>
 struct ClosedLoop {
@@ -67,6 +93,8 @@ struct ClosedLoop {
     stepper.connect_drives(opt, postures, params);
 
     if (broadcast) stepper.on_held_period([&] { broadcast->offer(person.tick(), 0.0, true); });
+    FaultInjector<S> faults(parse_faults(opt.inject), stepper.link(),
+                            setup.scenario.parameters.at("human_state_max_age").at(0), dt);
 
     auto in = std::make_unique<control::ControllerInputs<S>>();
     auto out = std::make_unique<control::ControllerOutputs<S>>();
@@ -76,8 +104,10 @@ struct ClosedLoop {
                                    path.front(), path.back(), stepper.world().robot_root_height());
     for (int k = 0; k < n_ticks; ++k) {
       const double t = k * dt;
+      if (!faults.empty()) faults.before_tick(stepper.world(), t);
       const auto& at_t = person.drive(stepper.world(), t);
       sensors.read(stepper.world(), at_t, t, *in);
+      if (!faults.empty()) faults.on_inputs(*in, t);
       measured.joint_limits(*in, t);
       if (broadcast) broadcast->offer(at_t, t);
       const auto period = stepper.step(k, *in, *out);
@@ -103,6 +133,9 @@ struct ClosedLoop {
     }
     if (broadcast) report.person_samples = broadcast->published();
     report.torque_clamped_ticks = stepper.torque_clamped_ticks();
+    report.inject = opt.inject;
+    if (auto* link = stepper.link(); link != nullptr && link->computer() != nullptr)
+      supervisor_into_report(*link, dt, report);
     return report;
   }
 };

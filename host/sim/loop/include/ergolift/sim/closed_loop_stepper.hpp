@@ -104,7 +104,9 @@ class ClosedLoopStepper {
     }
     const Period period{status,
                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count()};
-    if (status == control::TickStatus::invalid_input || status == control::TickStatus::not_active) return period;
+    // The robot computer's drives apply their torques whatever its tick did.
+    if (!link_ && (status == control::TickStatus::invalid_input || status == control::TickStatus::not_active))
+      return period;
     const Eigen::VectorXd tau = out.tau_robot;
     if (link_) {
       Eigen::VectorXd applied(tau.size());
@@ -126,6 +128,8 @@ class ClosedLoopStepper {
   // --realtime: what runs once per period while the world is held for the robot computer.
   void on_held_period(std::function<void()> f) { held_ = std::move(f); }
   [[nodiscard]] const RealtimeRobotLink<S>* realtime() const noexcept { return realtime_.get(); }
+  // The robot computer in the loop (--drives memory|udp), or null.
+  [[nodiscard]] RobotComputerLink<S>* link() noexcept { return link_.get(); }
   // Ticks whose torques were clamped to the effort limits before the drives.
   [[nodiscard]] std::uint64_t torque_clamped_ticks() const noexcept {
     if (realtime_) return realtime_->statistics().clamped_reports;

@@ -27,6 +27,7 @@
 #include "ergolift/platform/udp_tunnel.hpp"
 #include "ergolift/rt/robot_computer.hpp"
 #include "ergolift/rt/trace.hpp"
+#include "ergolift/sim/fault_injection.hpp"
 #include "ergolift/sim/simulated_drives.hpp"
 
 namespace ergolift::sim {
@@ -56,6 +57,7 @@ class RobotComputerLink {
     for (const auto& b : drives.buses) {
       kinds.push_back(b.kind);
       interfaces_.push_back(b.interface);
+      bus_names_.push_back(b.name);
     }
     std::string error;
     if (o.drives == "memory") {
@@ -64,8 +66,9 @@ class RobotComputerLink {
       drives_end_ = &bus_->attach(4096);
       computer_ = std::make_unique<rt::RobotComputer<S>>();
       if (!computer_->configure(drives, params, error)) throw std::invalid_argument(error);
+      lossy_ = std::make_unique<LossyTransport>(*master_end_);
       if (!o.trace_dir.empty())
-        recording_ = std::make_unique<platform::RecordingTransport>(*master_end_, interfaces_);
+        recording_ = std::make_unique<platform::RecordingTransport>(*lossy_, interfaces_);
       drive_side_ = drives_end_;
     } else {
       std::uint16_t local = 0, peer = 0, s_local = 0, s_peer = 0;
@@ -112,7 +115,23 @@ class RobotComputerLink {
   // the drives, seeing the joints at `in`'s state, latch its torques and answer.
   control::TickStatus cycle(std::int64_t now_ns, std::int64_t period_ns, const Inputs& in, Outputs& out) {
     drives_.set_joints(in.q_robot.s, in.nu_robot.template tail<S::Robot::n_joints>());
+    if (spike_joint_ >= 0) {
+      drives_.offset_position(static_cast<std::size_t>(spike_joint_), spike_rad_);
+      spike_joint_ = -1;
+    }
+    if (skip_cycles_ > 0) {
+      // The robot computer is late: no SYNC, no commands; the drives keep their torques.
+      --skip_cycles_;
+      if (skip_cycles_ == 0) context_.overrun = true;
+      out = report_->out;
+      set_time(now_ns + period_ns / 10);
+      frames_to_computer_ += static_cast<std::uint32_t>(drives_.answer(*drive_side_, now_ns + period_ns / 10));
+      if (lossy_) lossy_->end_cycle();
+      return out.status;
+    }
     computer_cycle(rt::Phase::run, now_ns, in);
+    context_.overrun = false;
+    if (lossy_) lossy_->end_cycle();
     clamped_ticks_ += report_->torques_clamped > 0.0;
     out = report_->out;
     set_time(now_ns + period_ns / 10);
@@ -135,6 +154,26 @@ class RobotComputerLink {
   [[nodiscard]] double applied_torque(std::size_t j) const { return drives_.applied_torque(j); }
   // Run cycles in which the robot computer clamped a torque to its effort limit.
   [[nodiscard]] std::uint64_t clamped_ticks() const noexcept { return clamped_ticks_; }
+
+  // Fault injection (--drives memory; fault_injection.hpp): the robot computer, its end of
+  // the bus, the simulated drives, what its loop knows of a cycle, a stall of its cycles,
+  // an encoder spike on the next SYNC.
+  [[nodiscard]] rt::RobotComputer<S>* computer() noexcept { return computer_.get(); }
+  [[nodiscard]] LossyTransport* lossy() noexcept { return lossy_.get(); }
+  [[nodiscard]] SimulatedDrives& simulated_drives() noexcept { return drives_; }
+  void set_person_fresh(bool fresh) noexcept { context_.person_fresh = fresh; }
+  void skip_cycles(int n) noexcept { skip_cycles_ = n; }
+  void spike_encoder(int joint, double rad) noexcept {
+    spike_joint_ = joint;
+    spike_rad_ = rad;
+  }
+  // The index of the bus named `name`; -1 if there is none.
+  [[nodiscard]] int bus_index(const std::string& name) const {
+    for (std::size_t i = 0; i < bus_names_.size(); ++i)
+      if (bus_names_[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+  [[nodiscard]] const std::vector<std::string>& bus_names() const noexcept { return bus_names_; }
 
   // The end of the run: the trace's files, or the stop message to the robot computer.
   void finish(std::int64_t now_ns) {
@@ -171,7 +210,8 @@ class RobotComputerLink {
   }
 
   platform::Transport& master_transport() {
-    return recording_ ? static_cast<platform::Transport&>(*recording_) : *master_end_;
+    if (recording_) return *recording_;
+    return *lossy_;
   }
 
   // The robot computer's part of a cycle; true when it reports ready (hold) or ran (run).
@@ -186,7 +226,7 @@ class RobotComputerLink {
         rows_.push_back(std::move(row));
       }
       ++cycle_;
-      const rt::CycleResult r = computer_->cycle(phase, now_ns, in, master_transport());
+      const rt::CycleResult r = computer_->cycle(phase, now_ns, in, master_transport(), context_);
       report_->from_outputs(computer_->outputs());
       if (phase == rt::Phase::run) report_->out.status = r.tick;
       report_->drive_conditions = r.drive_conditions;
@@ -276,7 +316,12 @@ class RobotComputerLink {
   platform::MemoryBus::Endpoint* master_end_ = nullptr;
   platform::MemoryBus::Endpoint* drives_end_ = nullptr;
   std::unique_ptr<rt::RobotComputer<S>> computer_;
+  std::unique_ptr<LossyTransport> lossy_;
   std::unique_ptr<platform::RecordingTransport> recording_;
+  std::vector<std::string> bus_names_;
+  rt::CycleContext context_;
+  int skip_cycles_ = 0, spike_joint_ = -1;
+  double spike_rad_ = 0.0;
   std::vector<rt::CycleRow> rows_;
   // udp
   std::unique_ptr<platform::UdpTunnel> tunnel_;

@@ -133,6 +133,8 @@ struct SimOptions {
   double fall_height_ratio = 0.8;   // fall: root height below this fraction of its start
   double box_drop = 0.15;           // m, box below its desired height by more than this
   int qp_failure_ticks = 50;        // consecutive failed QPs
+  // Faults injected with the robot computer in the loop (fault_injection.hpp: FAULT@TIME,...).
+  std::string inject;
 };
 
 // One log row (every log_every ticks).
@@ -155,6 +157,11 @@ struct SimSample {
 
 struct AxisStats {
   double max = 0.0, rms = 0.0;
+};
+
+struct SupervisorEvent {
+  double time = 0.0;  // s into the run
+  std::string from, to, cause;
 };
 
 struct SimReport {
@@ -217,6 +224,12 @@ struct SimReport {
   std::uint64_t person_samples = 0;  // published over DDS (--human)
   // Ticks whose commanded torques were clamped to the drives' effort limits.
   std::uint64_t torque_clamped_ticks = 0;
+  // The robot computer's supervisor (--drives memory): its transitions, its last state, the
+  // faults injected (--inject), the CAN frames they lost and the encoder readings replaced.
+  std::string inject;
+  std::vector<SupervisorEvent> supervisor_events;
+  std::string supervisor_final_state;
+  std::uint64_t can_frames_lost = 0, encoder_readings_replaced = 0;
 };
 
 // Runs the paper scenario. Throws ergolift::InputError / std::runtime_error on bad input.

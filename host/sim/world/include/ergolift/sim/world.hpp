@@ -129,6 +129,13 @@ class World {
   std::vector<FootContact> robot_feet() const;
   const Eigen::VectorXd& effort_limits() const { return effort_; }
 
+  // Faults the world can suffer (`ergolift sim --inject`): a person's hand letting go of
+  // its handle (its weld off: grasp g of grasps()), and the box heavier than the
+  // controller's model (its mass and inertia scaled to `mass` kg).
+  void release_grasp(int g);
+  void set_object_mass(double mass);
+  double object_mass() const;
+
  private:
   std::string xml_;
   MjModelPtr m_;
