@@ -71,6 +71,10 @@ TEST(Supervisor, EachWatchedFaultEngagesSafeHoldAfterExactlyItsTicks) {
        SupervisorCause::torque_clamps},
       {"overrun", [](CycleFacts& f) { f.overrun = true; }, &SupervisorParameters::overrun_ticks,
        SupervisorCause::overruns},
+      {"person invalid", [](CycleFacts& f) { f.person_valid = false; }, &SupervisorParameters::person_invalid_ticks,
+       SupervisorCause::person_invalid},
+      {"encoder", [](CycleFacts& f) { f.encoders_implausible = 1; }, &SupervisorParameters::encoder_ticks,
+       SupervisorCause::encoder_implausible},
   };
   for (const Fault& fault : faults)
     for (SupervisorState from : {SupervisorState::hold, SupervisorState::collaborate}) {
@@ -150,19 +154,69 @@ TEST(Supervisor, ADriveInFaultLatchesFaultFromEveryState) {
   }
 }
 
+TEST(Supervisor, ThePersonsHandsUnloadedForReleaseTicksEngageHoldAloneUntilTheyCarryAgain) {
+  SupervisorParameters p;
+  p.release_ticks = 30;
+  p.recover_ticks = 40;
+  p.hold_ticks = 10;
+  Supervisor s = at(SupervisorState::collaborate, p);
+  EXPECT_FALSE(s.person_grasps_released());
+  CycleFacts unloaded = running();
+  unloaded.person_loaded = false;
+  for (int k = 1; k < 30; ++k) ASSERT_EQ(s.step(unloaded).to, SupervisorState::collaborate) << k;
+  const Transition t = s.step(unloaded);
+  EXPECT_EQ(t.to, SupervisorState::hold_alone);
+  EXPECT_EQ(t.cause, SupervisorCause::person_released);
+  EXPECT_TRUE(s.person_grasps_released());
+  EXPECT_TRUE(s.references_held());
+  EXPECT_FALSE(s.references_follow_robot());
+  // Stale data says nothing about the hands: it does not count toward a release.
+  Supervisor t2 = at(SupervisorState::collaborate, p);
+  CycleFacts stale = unloaded;
+  stale.person_ok = false;
+  for (int k = 0; k < 40; ++k) EXPECT_NE(t2.step(stale).to, SupervisorState::hold_alone) << k;
+  // Loaded again for recover_ticks: hold, then collaborate.
+  for (int k = 1; k < 40; ++k) ASSERT_EQ(s.step(running()).to, SupervisorState::hold_alone) << k;
+  const Transition back = s.step(running());
+  EXPECT_EQ(back.to, SupervisorState::hold);
+  EXPECT_EQ(back.cause, SupervisorCause::person_loaded);
+  // A hold after collaborating follows the robot's own hands; the first one did not.
+  EXPECT_TRUE(s.references_follow_robot());
+  EXPECT_FALSE(at(SupervisorState::hold, p).references_follow_robot());
+}
+
+TEST(Supervisor, SafeHoldAndFaultFollowTheRobotsOwnHands) {
+  Supervisor s = at(SupervisorState::collaborate);
+  EXPECT_FALSE(s.references_held());
+  EXPECT_FALSE(s.references_follow_robot());
+  CycleFacts bad = running();
+  bad.outputs_finite = false;
+  ASSERT_EQ(s.step(bad).to, SupervisorState::safe_hold);
+  EXPECT_TRUE(s.references_follow_robot());
+  CycleFacts lost = running();
+  lost.drive_fault = true;
+  ASSERT_EQ(s.step(lost).to, SupervisorState::fault);
+  EXPECT_TRUE(s.references_follow_robot());
+  EXPECT_FALSE(s.person_grasps_released());
+}
+
 TEST(Supervisor, EveryStateStepsWithoutAllocating) {
   ergolift::test::HeapCounter counter;
   Supervisor s;
   CycleFacts f;
   f.drives_commanded = true;
+  bool visited_hold_alone = false;
   for (int k = 0; k < 100000; ++k) {
     CycleFacts c = k < 10 ? f : running();
     if (k % 5000 == 4000) c.outputs_finite = false;
+    if (k >= 60000 && k < 60100) c.person_loaded = false;  // hold_alone, then back
     if (k == 90000) c.drive_fault = true;
-    s.step(c);
+    const Transition t = s.step(c);
+    visited_hold_alone = visited_hold_alone || t.to == SupervisorState::hold_alone;
   }
   EXPECT_EQ(counter.allocations(), 0u);
   EXPECT_EQ(s.state(), SupervisorState::fault);
+  EXPECT_TRUE(visited_hold_alone);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "ergolift/sim/human_motion.hpp"
 
+#include "ergolift/parse_number.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -107,13 +109,10 @@ RecordedMotion::RecordedMotion(const std::string& path, const std::vector<std::s
     std::string cell;
     std::vector<double> v;
     while (std::getline(ss, cell, ',')) {
-      try {
-        std::size_t used = 0;
-        v.push_back(std::stod(cell, &used));
-        if (used != cell.size()) throw std::invalid_argument(cell);
-      } catch (const std::exception&) {
+      double x = 0.0;
+      if (!ergolift::parse_finite_number(cell, x))
         throw ergolift::InputError(path + ":" + std::to_string(n) + ": '" + cell + "' is not a number");
-      }
+      v.push_back(x);
     }
     if (v.size() != column.size() + 1)
       throw ergolift::InputError(path + ":" + std::to_string(n) + ": " + std::to_string(v.size()) +

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "ergolift/parse_number.hpp"
 #include "ergolift/scenario/scenario.hpp"
 #include "ergolift/scenario/atomic_file.hpp"
 #include "ergolift/sim/fault_injection.hpp"
@@ -89,14 +90,8 @@ struct Arguments {
     return argv[++i];
   }
   double number(const std::string& v) const {
-    std::size_t used = 0;
     double x = 0;
-    try {
-      x = std::stod(v, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != v.size() || !std::isfinite(x)) throw ergolift::InputError(a + ": '" + v + "' is not a number");
+    if (!ergolift::parse_finite_number(v, x)) throw ergolift::InputError(a + ": '" + v + "' is not a number");
     return x;
   }
   // The next argument as two numbers A,B (`form` names them in the error).

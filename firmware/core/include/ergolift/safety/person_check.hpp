@@ -60,13 +60,14 @@ class PersonCheck {
       in.human_momentum_rate = last_valid_.human_momentum_rate;
       in.human_timestamp = last_valid_.human_timestamp;
     }
+    if (p_.release_load_fraction < 0.0) return r;  // the release watch is off: loaded
     r.hands_load = hands_load(in);
     const double g = -Human::gravity[2];
     // Shoes reading no weight at all are shoes without data (a person does not float): the
     // hands' load is then unknown, and taken as carried.
     double shoes_fz = 0.0;
     for (int k = 0; 6 * k + 2 < in.shoe_wrenches.size(); ++k) shoes_fz += std::abs(in.shoe_wrenches(6 * k + 2));
-    r.loaded = p_.release_load_fraction < 0.0 || shoes_fz < 0.1 * Human::total_mass * g ||
+    r.loaded = shoes_fz < 0.1 * Human::total_mass * g ||
                r.hands_load >= p_.release_load_fraction * Object::total_mass * g;
     return r;
   }

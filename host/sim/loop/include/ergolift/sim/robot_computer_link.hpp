@@ -27,7 +27,7 @@
 #include "ergolift/platform/udp_tunnel.hpp"
 #include "ergolift/rt/robot_computer.hpp"
 #include "ergolift/rt/trace.hpp"
-#include "ergolift/sim/fault_injection.hpp"
+#include "ergolift/sim/lossy_transport.hpp"
 #include "ergolift/sim/simulated_drives.hpp"
 
 namespace ergolift::sim {
