@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ergolift/config/controller_config.hpp"
+#include "ergolift/config/safety_config.hpp"
 #include "ergolift/input_error.hpp"
 #include "ergolift/platform/drives_table.hpp"
 #include "ergolift/rt/robot_computer.hpp"
@@ -139,7 +140,8 @@ inline bool configure(const Options& o, const std::string& references, Computer&
     }
     drives = platform::drives_config(ERGOLIFT_RT_DRIVES_TYPE::table);
     std::string error;
-    if (!computer.configure(drives, parameters, error, clock)) {
+    const safety::SafetyParameters safety = config::safety_parameters(set, source + ": ");
+    if (!computer.configure(drives, parameters, error, clock, safety)) {
       std::cerr << "error: " << error << "\n";
       return false;
     }

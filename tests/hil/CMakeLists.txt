@@ -1,9 +1,10 @@
 # Hardware-in-loop: the robot computer's loop (ergolift-rt) replayed on CAN traces recorded
 # from simulated lifts (traces/, README.md), the cycle messages between the simulator and
 # the robot computer, and the whole lift across processes over the UDP tunnel.
-add_executable(hil_test hil_replay_test.cpp cycle_messages_test.cpp robot_computer_test.cpp)
+add_executable(hil_test hil_replay_test.cpp cycle_messages_test.cpp robot_computer_test.cpp
+               robot_computer_states_test.cpp)
 target_link_libraries(hil_test PRIVATE ergolift_rt ergolift_controller_paper ergolift_config
-                      ergolift_codegen_lib ergolift_test_heap_counter GTest::gtest_main)
+                      ergolift_codegen_lib ergolift_sim_drives ergolift_test_heap_counter GTest::gtest_main)
 target_compile_definitions(hil_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
   ERGOLIFT_RT_BIN="$<TARGET_FILE:ergolift-rt>"
   ERGOLIFT_HIL_TRACES="${CMAKE_CURRENT_SOURCE_DIR}/traces")

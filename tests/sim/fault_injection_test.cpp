@@ -4,9 +4,10 @@
 // (the run completes: no fall, the box not dropped, the QP never failing persistently, the
 // CoP inside the feet), no commanded torque beyond the effort limits, the supervisor's
 // reaction engaged within its stated ticks of the fault, and the run ending in the expected
-// state. Two faults do not survive yet and are not asserted here (host/sim/loop/README.md):
-// both hands letting go (the robot's point holds cannot hold the box's pitch alone) and an
-// arm's bus off (its drives keep their last torques, uncontrolled).
+// state. Two faults do not survive yet and are not asserted here (firmware/rt/README.md):
+// both hands letting go (detected by the box's tilt, but the robot's point holds cannot hold
+// the box's pitch alone: it swings and the robot falls) and an arm's bus off (its drives keep
+// their last torques, which the controller does not know).
 #include <gtest/gtest.h>
 
 #include <string>
@@ -46,12 +47,18 @@ const std::vector<Case> kCases = {
     {"person_nan:0.01", "safe_hold", kTicks.person_invalid_ticks + 1, "collaborate"},
     {"can_loss:0.01", "any", 0, "collaborate"},
     {"can_burst:20:left_leg", "safe_hold", kTicks.feedback_lost_ticks + 3 + 1, "collaborate"},
-    {"heartbeat_lost:l_elbow", "fault", 150 + 50 + 2, "fault"},
-    {"emcy:torso_yaw", "fault", 2, "fault"},
+    // A drive lost: fault, then the controlled lowering after fault_lower_ticks.
+    {"heartbeat_lost:l_elbow", "fault", 150 + 50 + 2, "controlled_lower"},
+    {"emcy:torso_yaw", "fault", 2, "controlled_lower"},
     {"qp_infeasible:10", "any", 0, "collaborate"},
     {"encoder_spike:l_knee", "", 0, "collaborate"},  // replaced by the prediction, counted
     {"overrun:5", "", 0, "collaborate"},             // one late cycle: below overrun_ticks
     {"heavy_box:8", "", 0, "collaborate"},
+    // The person's data 0.2 m off the box the robot holds: for good, the robot stays in safe
+    // hold (it cannot tell which is right) and lowers the box after safe_hold_ticks; for
+    // 0.1 s, it recovers and collaborates again.
+    {"ref_jump:0.2", "safe_hold", kTicks.references_ticks + 1, "controlled_lower"},
+    {"ref_jump:0.2:0.1", "safe_hold", kTicks.references_ticks + 1, "collaborate"},
 };
 
 SimReport run(const std::string& motion, const std::string& inject) {
@@ -74,6 +81,8 @@ void check(const std::string& motion, double at) {
     EXPECT_FALSE(r.failed) << r.failure;
     EXPECT_GT(r.cop_margin_min, -1e-4) << "the robot's CoP left its feet";
     EXPECT_LE(r.torque_ratio_max, 1.0 + 1e-9);
+    // Held or lowered: never more than 0.2 m below the lift's lowest height (0.35 m).
+    EXPECT_GE(r.box_height[0], 0.35 - 0.2);
     EXPECT_EQ(r.supervisor_final_state, c.final_state);
     const auto is_reaction = [&](const ergolift::sim::SupervisorEvent& e) {
       return e.time >= t_fault - 1e-9 && (e.to == "safe_hold" || e.to == "hold_alone" || e.to == "fault");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "ergolift/control/trajectory_advancement.hpp"
 
@@ -134,6 +135,36 @@ TEST(TrajectoryAdvancement, HeldPsiStaysWhileTheHandMovesAndFollowsOnceReleased)
   const Eigen::Vector3d low = J_s * a.desired(0.5);
   for (int k = 0; k < 2000; ++k) a.step(J_s * a.delta(a.psi()), J_s * a.desired(a.psi()), low, Eigen::Vector3d::Zero(), 0.001);
   EXPECT_NEAR(a.psi(), 0.5, 0.05);
+}
+
+// The controlled lowering: from psi at rest, psi goes down to 0 in the time its share of the
+// range takes (full range 4 s: from 1.5 of 2, 3 s), monotonically, ending at rest, with its
+// third difference (jerk) bounded by the quintic's 60 |d| / T^3.
+TEST(TrajectoryAdvancement, LowersAlongAMinimumJerkPathToTheLowestPosture) {
+  Advancement a = three_postures();
+  a.reset(1.5);
+  const double dt = 0.001, T = 3.0;
+  std::vector<double> psi{a.psi()};
+  while (!a.lowered()) {
+    a.lower(4.0, dt);
+    psi.push_back(a.psi());
+    ASSERT_LE(psi.back(), psi[psi.size() - 2] + 1e-12) << "not monotone at " << psi.size();
+    ASSERT_LT(psi.size(), 5000u);
+  }
+  EXPECT_NEAR((psi.size() - 1) * dt, T, 1e-9);
+  EXPECT_EQ(a.psi(), 0.0);
+  EXPECT_NEAR(a.psi_dot(), 0.0, 1e-6);
+  double peak_rate = 0.0, jerk_max = 0.0;
+  for (std::size_t k = 1; k < psi.size(); ++k) peak_rate = std::max(peak_rate, (psi[k - 1] - psi[k]) / dt);
+  for (std::size_t k = 3; k < psi.size(); ++k)
+    jerk_max = std::max(jerk_max, std::abs(psi[k] - 3 * psi[k - 1] + 3 * psi[k - 2] - psi[k - 3]) / (dt * dt * dt));
+  EXPECT_NEAR(peak_rate, 1.875 * 1.5 / T, 1e-3);
+  EXPECT_LE(jerk_max, 60.0 * 1.5 / (T * T * T) * 1.01);
+  // It stays down; a reset ends the lowering.
+  a.lower(4.0, dt);
+  EXPECT_EQ(a.psi(), 0.0);
+  a.reset(1.0);
+  EXPECT_FALSE(a.lowering());
 }
 
 }  // namespace

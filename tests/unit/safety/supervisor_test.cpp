@@ -75,6 +75,8 @@ TEST(Supervisor, EachWatchedFaultEngagesSafeHoldAfterExactlyItsTicks) {
        SupervisorCause::person_invalid},
       {"encoder", [](CycleFacts& f) { f.encoders_implausible = 1; }, &SupervisorParameters::encoder_ticks,
        SupervisorCause::encoder_implausible},
+      {"references", [](CycleFacts& f) { f.references_consistent = false; }, &SupervisorParameters::references_ticks,
+       SupervisorCause::references_jump},
   };
   for (const Fault& fault : faults)
     for (SupervisorState from : {SupervisorState::hold, SupervisorState::collaborate}) {
@@ -128,7 +130,7 @@ TEST(Supervisor, SafeHoldReturnsToHoldOnlyAfterRecoverTicksClear) {
   EXPECT_EQ(t.cause, SupervisorCause::recovered);
 }
 
-TEST(Supervisor, ADriveInFaultLatchesFaultFromEveryState) {
+TEST(Supervisor, ADriveInFaultLatchesFaultFromEveryStateThenLowersForGood) {
   for (SupervisorState from : {SupervisorState::init, SupervisorState::enabling, SupervisorState::hold,
                                SupervisorState::collaborate, SupervisorState::safe_hold}) {
     Supervisor s;
@@ -150,8 +152,31 @@ TEST(Supervisor, ADriveInFaultLatchesFaultFromEveryState) {
     const Transition t = s.step(f);
     EXPECT_EQ(t.to, SupervisorState::fault) << to_string(from);
     EXPECT_EQ(t.cause, SupervisorCause::drive_fault);
-    for (int k = 0; k < 1000; ++k) ASSERT_EQ(s.step(running()).to, SupervisorState::fault);
+    EXPECT_FALSE(s.lowering());
+    const int lower_ticks = s.parameters().fault_lower_ticks;
+    for (int k = 1; k < lower_ticks; ++k) ASSERT_EQ(s.step(running()).to, SupervisorState::fault) << k;
+    const Transition lower = s.step(running());
+    EXPECT_EQ(lower.to, SupervisorState::controlled_lower);
+    EXPECT_EQ(lower.cause, SupervisorCause::lowering_after_fault);
+    EXPECT_TRUE(s.lowering());
+    EXPECT_TRUE(s.references_follow_robot());
+    for (int k = 0; k < 1000; ++k) ASSERT_EQ(s.step(f).to, SupervisorState::controlled_lower);
   }
+}
+
+TEST(Supervisor, ASafeHoldThatDoesNotRecoverLowersTheBoxAfterItsTicks) {
+  SupervisorParameters p;
+  p.hold_ticks = 20;
+  Supervisor s = at(SupervisorState::collaborate, p);
+  CycleFacts stale = running();
+  stale.person_ok = false;
+  while (s.state() != SupervisorState::safe_hold) s.step(stale);
+  for (int k = 1; k < p.safe_hold_ticks; ++k) ASSERT_EQ(s.step(stale).to, SupervisorState::safe_hold) << k;
+  const Transition t = s.step(stale);
+  EXPECT_EQ(t.to, SupervisorState::controlled_lower);
+  EXPECT_EQ(t.cause, SupervisorCause::safe_hold_timeout);
+  // Final: clean data do not bring collaboration back.
+  for (int k = 0; k < 2 * p.recover_ticks; ++k) ASSERT_EQ(s.step(running()).to, SupervisorState::controlled_lower);
 }
 
 TEST(Supervisor, ThePersonsHandsUnloadedForReleaseTicksEngageHoldAloneUntilTheyCarryAgain) {
@@ -185,6 +210,22 @@ TEST(Supervisor, ThePersonsHandsUnloadedForReleaseTicksEngageHoldAloneUntilTheyC
   EXPECT_FALSE(at(SupervisorState::hold, p).references_follow_robot());
 }
 
+TEST(Supervisor, TheBoxTiltingForItsTicksEngagesHoldAloneAndKeepsItWhileTilted) {
+  SupervisorParameters p;
+  p.hold_ticks = 20;
+  Supervisor s = at(SupervisorState::collaborate, p);
+  CycleFacts tilted = running();
+  tilted.box_level = false;
+  for (int k = 1; k < p.box_tilt_ticks; ++k) ASSERT_EQ(s.step(tilted).to, SupervisorState::collaborate) << k;
+  const Transition t = s.step(tilted);
+  EXPECT_EQ(t.to, SupervisorState::hold_alone);
+  EXPECT_EQ(t.cause, SupervisorCause::box_tilting);
+  EXPECT_TRUE(s.person_grasps_released());
+  for (int k = 0; k < 2 * p.recover_ticks; ++k) ASSERT_EQ(s.step(tilted).to, SupervisorState::hold_alone) << k;
+  for (int k = 1; k < p.recover_ticks; ++k) ASSERT_EQ(s.step(running()).to, SupervisorState::hold_alone) << k;
+  EXPECT_EQ(s.step(running()).to, SupervisorState::hold);
+}
+
 TEST(Supervisor, SafeHoldAndFaultFollowTheRobotsOwnHands) {
   Supervisor s = at(SupervisorState::collaborate);
   EXPECT_FALSE(s.references_held());
@@ -215,7 +256,7 @@ TEST(Supervisor, EveryStateStepsWithoutAllocating) {
     visited_hold_alone = visited_hold_alone || t.to == SupervisorState::hold_alone;
   }
   EXPECT_EQ(counter.allocations(), 0u);
-  EXPECT_EQ(s.state(), SupervisorState::fault);
+  EXPECT_EQ(s.state(), SupervisorState::controlled_lower);
   EXPECT_TRUE(visited_hold_alone);
 }
 

@@ -49,4 +49,49 @@ TEST(TorqueClamp, CountsTheTicksWithAClampAndAllocatesNothing) {
   EXPECT_EQ(clamp.clamped_joints(), 250u);
 }
 
+TEST(TorqueClamp, LimitsEachJointsChangeToItsRateAfterTheFirstCommand) {
+  // 100 effort limits per second at 1 kHz: a tenth of the limit per command.
+  Clamp clamp(100.0, 0.001);
+  Clamp::Torques tau = Clamp::Torques::Zero();
+  tau(3) = 0.8 * clamp.limit(3);  // the first command: the drives' gravity torques at once
+  EXPECT_EQ(clamp.apply(tau), 0);
+  EXPECT_DOUBLE_EQ(tau(3), 0.8 * clamp.limit(3));
+  tau(3) = -0.8 * clamp.limit(3);  // a step of 1.6 limits: ramps by 0.1 per command
+  Clamp::Torques ramp = tau;
+  EXPECT_EQ(clamp.apply(ramp), 1);
+  EXPECT_NEAR(ramp(3), 0.7 * clamp.limit(3), 1e-12);
+  EXPECT_NEAR(clamp.largest_step(), 1.6, 1e-12);
+  int commands = 1;
+  while (ramp(3) > tau(3)) {
+    ramp = tau;
+    clamp.apply(ramp);
+    ASSERT_LT(++commands, 100);
+  }
+  EXPECT_EQ(commands, 16);  // 1.6 limits at 0.1 per command
+  EXPECT_EQ(clamp.rate_limited_ticks(), 15u);
+  EXPECT_EQ(clamp.clamped_ticks(), 0u);
+  // Within the rate: unchanged.
+  Clamp::Torques small = tau;
+  small(3) += 0.05 * clamp.limit(3);
+  const Clamp::Torques asked = small;
+  EXPECT_EQ(clamp.apply(small), 0);
+  EXPECT_EQ(small, asked);
+  // After reset() the next command starts afresh.
+  clamp.reset();
+  Clamp::Torques again = Clamp::Torques::Zero();
+  EXPECT_EQ(clamp.apply(again), 0);
+  EXPECT_EQ(again, Clamp::Torques::Zero());
+}
+
+TEST(TorqueClamp, TheRateLimitNeverTakesATorqueBeyondItsEffortLimit) {
+  Clamp clamp(1000.0, 0.001);
+  Clamp::Torques tau = Clamp::Torques::Constant(0.0);
+  clamp.apply(tau);
+  for (int k = 0; k < 50; ++k) {
+    tau = Clamp::Torques::Constant(k % 2 ? 5e4 : -5e4);
+    EXPECT_GT(clamp.apply(tau), 0);
+    for (int j = 0; j < Robot::n_joints; ++j) ASSERT_LE(std::abs(tau(j)), clamp.limit(j) * (1 + 1e-12)) << j;
+  }
+}
+
 }  // namespace

@@ -309,7 +309,8 @@ std::string report_json(const SimReport& r) {
   if (!r.supervisor_final_state.empty()) {
     o << "  \"supervisor\": {\"inject\": " << quoted(r.inject) << ", \"final_state\": " << quoted(r.supervisor_final_state)
       << ", \"can_frames_lost\": " << r.can_frames_lost << ", \"encoder_readings_replaced\": " << r.encoder_readings_replaced
-      << ", \"transitions\": [";
+      << ", \"torque_rate_max_per_s\": " << num(r.torque_rate_max)
+      << ", \"torque_rate_limited_ticks\": " << r.torque_rate_limited_ticks << ", \"transitions\": [";
     for (std::size_t i = 0; i < r.supervisor_events.size(); ++i) {
       const auto& e = r.supervisor_events[i];
       o << (i ? ", " : "") << "{\"time_s\": " << num(e.time) << ", \"from\": " << quoted(e.from) << ", \"to\": " << quoted(e.to)

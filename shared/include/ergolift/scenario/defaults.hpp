@@ -79,6 +79,65 @@ inline constexpr std::array<double, 1> human_state_time_constant{0.02};
 // encoders are local and fresh, so both count equally by default.
 inline constexpr std::array<double, 1> object_estimate_robot_weight{0.5};
 
+// --- the robot computer's safety layer (firmware/core/safety; firmware/rt/README.md) ----
+// Neither the paper nor the authors' code has a supervisor: these are ergolift's, each the
+// ticks (1 ms) a fact must persist before its reaction engages.
+// In hold, box held and references frozen, before collaborating.
+inline constexpr std::array<double, 1> supervisor_hold_ticks{500};
+// Cycles without fresh feedback from every drive before safe_hold.
+inline constexpr std::array<double, 1> supervisor_feedback_lost_ticks{5};
+// Cycles with the person's data older than human_state_max_age before safe_hold.
+inline constexpr std::array<double, 1> supervisor_person_stale_ticks{50};
+// Ticks of the controller not ok (QP not optimal) before safe_hold.
+inline constexpr std::array<double, 1> supervisor_qp_failure_ticks{5};
+// Ticks with a torque clamped to its effort or rate limit before safe_hold.
+inline constexpr std::array<double, 1> supervisor_clamp_ticks{20};
+// Overrun cycles in a row before safe_hold.
+inline constexpr std::array<double, 1> supervisor_overrun_ticks{3};
+// Ticks of the person's data not finite or out of range before safe_hold (1: at once; the
+// tick runs on the last valid sample).
+inline constexpr std::array<double, 1> supervisor_person_invalid_ticks{1};
+// Ticks with an encoder reading its velocity cannot explain before safe_hold (a single
+// spike is replaced by the prediction).
+inline constexpr std::array<double, 1> supervisor_encoder_ticks{3};
+// Ticks of the person's hands carrying none of the box before hold_alone.
+inline constexpr std::array<double, 1> supervisor_release_ticks{30};
+// Ticks of the references (the box's pose from the person's hands) away from where the
+// robot's own hands hold the box before safe_hold.
+inline constexpr std::array<double, 1> supervisor_references_ticks{5};
+// Ticks of the box tilted beyond box_tilt_tolerance before hold_alone (the person let go).
+inline constexpr std::array<double, 1> supervisor_box_tilt_ticks{10};
+// Ticks in safe_hold without recovering before the controlled lowering, and in fault (a
+// drive lost) before it.
+inline constexpr std::array<double, 1> supervisor_safe_hold_ticks{3000};
+inline constexpr std::array<double, 1> supervisor_fault_lower_ticks{200};
+// The controlled lowering's time for the whole reference path (top posture to the lowest),
+// s; proportionally less from lower. A minimum-jerk profile: its peak speed is 1.875 times
+// the mean.
+inline constexpr std::array<double, 1> lowering_time{4};
+// Ticks in safe_hold with every fact clear before holding again.
+inline constexpr std::array<double, 1> supervisor_recover_ticks{200};
+// Largest shoe normal force of a valid sample of the person, N (a few body weights).
+inline constexpr std::array<double, 1> person_max_shoe_force{3000};
+// The release watch: the person's hands carry less than this fraction of the box's weight
+// (shoes minus body weight minus momentum rate). Negative: off (to be calibrated on a real
+// suit; firmware/core/include/ergolift/safety/person_check.hpp).
+inline constexpr std::array<double, 1> person_release_load_fraction{-1};
+// Largest distance between the box's position the person's hands imply and the box's
+// position where the robot holds it, m, before the references count as jumped (the paper's
+// box errors stay under 0.05 m).
+inline constexpr std::array<double, 1> reference_tolerance{0.08};
+// The box's up axis this far from the one it is held at is a box the person let go of, rad
+// (the simulated lifts keep it within 10⁻⁵ rad; the paper's errors, from the person's
+// kinematics, within about 0.1 rad).
+inline constexpr std::array<double, 1> box_tilt_tolerance{0.25};
+// An encoder's position beyond its velocities' trapezoidal integral by more than this is a
+// spike, rad.
+inline constexpr std::array<double, 1> encoder_tolerance{0.02};
+// Largest change of a joint's torque command, effort limits per second (a step of the
+// solution reaches the gearbox as a ramp); 0: no limit.
+inline constexpr std::array<double, 1> torque_rate_limit{100};
+
 // The parameters as a table, in the order models/scenarios/README.md lists them. A
 // parameter with `any_size` takes a list of any length (the reference heights); every other
 // takes exactly as many values as its default.
@@ -95,7 +154,7 @@ constexpr Parameter parameter(std::string_view name, const std::array<double, N>
   return {name, values.data(), static_cast<int>(N), any_size};
 }
 
-inline constexpr std::array<Parameter, 20> parameters{{
+inline constexpr std::array<Parameter, 41> parameters{{
     parameter("control_period", control_period),
     parameter("robot_momentum_gain", robot_momentum_gain),
     parameter("object_pose_kp", object_pose_kp),
@@ -116,6 +175,27 @@ inline constexpr std::array<Parameter, 20> parameters{{
     parameter("human_state_max_age", human_state_max_age),
     parameter("human_state_time_constant", human_state_time_constant),
     parameter("object_estimate_robot_weight", object_estimate_robot_weight),
+    parameter("supervisor_hold_ticks", supervisor_hold_ticks),
+    parameter("supervisor_feedback_lost_ticks", supervisor_feedback_lost_ticks),
+    parameter("supervisor_person_stale_ticks", supervisor_person_stale_ticks),
+    parameter("supervisor_qp_failure_ticks", supervisor_qp_failure_ticks),
+    parameter("supervisor_clamp_ticks", supervisor_clamp_ticks),
+    parameter("supervisor_overrun_ticks", supervisor_overrun_ticks),
+    parameter("supervisor_person_invalid_ticks", supervisor_person_invalid_ticks),
+    parameter("supervisor_encoder_ticks", supervisor_encoder_ticks),
+    parameter("supervisor_release_ticks", supervisor_release_ticks),
+    parameter("supervisor_references_ticks", supervisor_references_ticks),
+    parameter("supervisor_box_tilt_ticks", supervisor_box_tilt_ticks),
+    parameter("supervisor_recover_ticks", supervisor_recover_ticks),
+    parameter("supervisor_safe_hold_ticks", supervisor_safe_hold_ticks),
+    parameter("supervisor_fault_lower_ticks", supervisor_fault_lower_ticks),
+    parameter("lowering_time", lowering_time),
+    parameter("person_max_shoe_force", person_max_shoe_force),
+    parameter("person_release_load_fraction", person_release_load_fraction),
+    parameter("reference_tolerance", reference_tolerance),
+    parameter("box_tilt_tolerance", box_tilt_tolerance),
+    parameter("encoder_tolerance", encoder_tolerance),
+    parameter("torque_rate_limit", torque_rate_limit),
 }};
 
 }  // namespace ergolift::scenario::defaults

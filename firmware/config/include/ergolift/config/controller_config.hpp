@@ -103,6 +103,9 @@ control::ControllerParameters<S> controller_parameters(const scenario::Parameter
   if (!(p.robot_posture_momentum_gain >= 0.0) || !std::isfinite(p.robot_posture_momentum_gain))
     throw InputError(where + "robot_posture_momentum_gain: must be non-negative (" +
                      std::to_string(p.robot_posture_momentum_gain) + ")");
+  p.lowering_time = scalar(set, where, "lowering_time");
+  if (!(p.lowering_time > 0.0) || !std::isfinite(p.lowering_time))
+    throw InputError(where + "lowering_time: must be positive (" + std::to_string(p.lowering_time) + ")");
   pair_hands(p, source);
   return p;
 }

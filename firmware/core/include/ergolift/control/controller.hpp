@@ -82,6 +82,12 @@ class CollaborativeController {
   // the person's data cannot be trusted or a drive is lost. Overrides hold_references().
   void follow_own_hands(bool follow) noexcept { follow_own_hands_ = follow; }
   bool follows_own_hands() const noexcept { return follow_own_hands_; }
+  // The supervisor's controlled lowering: psi down to the lowest reference posture along a
+  // minimum-jerk profile (TrajectoryAdvancement::lower, `lowering_time`), the box's desired
+  // pose following the robot's own hands; once begun it does not end, and once down the
+  // references follow the robot's own hands (follow_own_hands) from there.
+  void lower_references(bool lower) noexcept { lower_ = lower_ || lower; }
+  bool lowered() const noexcept { return advancement_.lowered(); }
   // The next solve starts cold (without the last tick's active set).
   void drop_warm_start() noexcept { warm_ = false; }
   bool active() const noexcept { return active_; }
@@ -213,6 +219,7 @@ class CollaborativeController {
   bool hold_references_ = false;
   bool grasps_released_ = false;
   bool follow_own_hands_ = false;
+  bool lower_ = false;
   Eigen::Vector3d p_object_des_last_ = Eigen::Vector3d::Zero(), p_object_held_ = Eigen::Vector3d::Zero();
   bool warm_ = false;
   int failed_ticks_ = 0;
@@ -298,6 +305,7 @@ ControllerStatus CollaborativeController<S>::activate(const Inputs& in, double p
   if (!configured_) return ControllerStatus::not_configured;
   if (!finite(in) || !update_dynamics(in)) return ControllerStatus::invalid_state;
   advancement_.reset(psi0);
+  lower_ = false;
   p_object_offset_ = obj_.ws.p_IB[0] - human_hands_midpoint();
   R_object_des_ = in.q_object.R_IB;
   // The anchor foot: the robot's first foot contact keeps its pose in the references.
@@ -428,7 +436,10 @@ void CollaborativeController<S>::advance(Outputs& out) noexcept {
     p_dot_des.template segment<3>(3 * hp) =
         human_.J.template block<3, Human::nv>(6 * km, 0) * nu_human_;
   }
-  if (hold_references_ && !follow_own_hands_) advancement_.hold();
+  // Lowered, the robot yields again (psi toward its own hands, as in safe hold): a person
+  // who lifts the box afterwards is not fought from the lowest posture.
+  if (lower_ && !advancement_.lowered()) advancement_.lower(p_.lowering_time, p_.period);
+  else if (hold_references_ && !follow_own_hands_) advancement_.hold();
   else advancement_.step(a, p, p_des, p_dot_des, p_.period);
   s_des_ = advancement_.desired(advancement_.psi());
   s_dot_des_ = advancement_.desired_rate();
@@ -536,6 +547,11 @@ void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) 
                                    : follow_own_hands_ ? Eigen::Vector3d(in.nu_object.template head<3>())
                                                        : human_hands_velocity();
   p_object_des_last_ = p_IO_des;
+  out.reference_discrepancy = (human_hands_midpoint() + p_object_offset_ - in.q_object.p_IB).norm();
+  {
+    const Eigen::Vector3d z = in.q_object.R_IB.col(2), z_held = R_object_des_.col(2);
+    out.object_tilt = std::atan2(z.cross(z_held).norm(), z.dot(z_held));
+  }
   const tasks::ObjectPoseGains object_gains{p_.object_kp, p_.object_kd};
   const tasks::ObjectPoseErrors e = tasks::object_pose(
       obj_, in.q_object.R_IB, in.nu_object, p_IO_des, v_IO_des, R_object_des_,

@@ -71,6 +71,14 @@ struct ControllerOutputs {
   Eigen::Vector3d p_object_des = Eigen::Vector3d::Zero();
   Eigen::Vector3d object_position_error = Eigen::Vector3d::Zero();     // p - p_des
   Eigen::Vector3d object_orientation_error = Eigen::Vector3d::Zero();  // sk(R R_desᵀ)ᵛ
+  // How far the box's position that the person's hands carry it to (their midpoint and the
+  // offset of activation) lies from the box's measured position, m, whatever the references
+  // follow: the person's data leaving the box the robot holds (the supervisor's references
+  // watch).
+  double reference_discrepancy = 0.0;
+  // The angle between the box's up axis and the one it is held at (rad): a box the person
+  // let go of swings about the robot's point holds (the supervisor's tilt watch).
+  double object_tilt = 0.0;
   Eigen::Vector3d p_com_des = Eigen::Vector3d::Zero();
   Vector6d robot_momentum_error = Vector6d::Zero();                    // L - L_des
   qp::QpStatus qp_status = qp::QpStatus::invalid_input;

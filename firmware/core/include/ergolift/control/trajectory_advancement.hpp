@@ -40,6 +40,7 @@ class TrajectoryAdvancement {
       return false;
     catch_up_rate_ = catch_up_rate;
     catching_up_ = false;
+    lowering_ = false;
     postures_ = postures;
     n_ = n_postures;
     gain_ = gain;
@@ -52,6 +53,7 @@ class TrajectoryAdvancement {
   void reset(double psi) noexcept {
     psi_ = std::clamp(psi, 0.0, psi_max());
     psi_dot_ = 0.0;
+    lowering_ = false;
   }
 
   double psi() const noexcept { return psi_; }
@@ -87,6 +89,37 @@ class TrajectoryAdvancement {
   }
   bool catching_up() const noexcept { return catching_up_; }
 
+  // One tick of the controlled lowering: psi from where it was when the lowering began down
+  // to 0 (the lowest reference posture) along a minimum-jerk quintic that starts at psi's
+  // rate of that tick with zero acceleration and ends at rest, taking `full_range_time`
+  // (s) for the whole range psi_max → 0 (proportionally less from lower, at least
+  // 0.2 s): bounded jerk, so the box goes down without a jolt to the person still holding it.
+  void lower(double full_range_time, double dt) noexcept {
+    if (!lowering_) {
+      lowering_ = true;
+      lower_t_ = 0.0;
+      lower_psi0_ = psi_;
+      lower_rate0_ = psi_dot_;
+      const double fraction = psi_max() > 0.0 ? psi_ / psi_max() : 0.0;
+      lower_T_ = std::max(0.2, full_range_time * fraction);
+    }
+    // The sum of the ticks' dt falls short of T by rounding: within half a tick is the end.
+    lower_t_ = lower_t_ + dt >= lower_T_ - 0.5 * dt ? lower_T_ : lower_t_ + dt;
+    // psi(t) = psi0 + v0 t + c3 t^3 + c4 t^4 + c5 t^5 with psi(T) = 0, psi'(T) = psi''(T) = 0.
+    const double T = lower_T_, t = lower_t_, d = -lower_psi0_ - lower_rate0_ * T;
+    const double c3 = (10.0 * d + 4.0 * lower_rate0_ * T) / (T * T * T);
+    const double c4 = (-15.0 * d - 7.0 * lower_rate0_ * T) / (T * T * T * T);
+    const double c5 = (6.0 * d + 3.0 * lower_rate0_ * T) / (T * T * T * T * T);
+    const double next = std::clamp(lower_psi0_ + lower_rate0_ * t + c3 * t * t * t + c4 * t * t * t * t +
+                                       c5 * t * t * t * t * t,
+                                   0.0, psi_max());
+    psi_dot_ = dt > 0.0 ? (next - psi_) / dt : 0.0;
+    psi_ = next;
+    catching_up_ = true;
+  }
+  bool lowering() const noexcept { return lowering_; }
+  bool lowered() const noexcept { return lowering_ && lower_t_ >= lower_T_; }
+
   // One tick: the tangent a = dp/dpsi of the hands' positions p along the path at psi,
   // their desired positions and velocities. Returns psi_dot.
   double step(const TaskVector& a, const TaskVector& p, const TaskVector& p_des,
@@ -121,6 +154,8 @@ class TrajectoryAdvancement {
   double psi_dot_ = 0.0;
   double catch_up_rate_ = 10.0;
   bool catching_up_ = false;
+  bool lowering_ = false;
+  double lower_t_ = 0.0, lower_T_ = 0.0, lower_psi0_ = 0.0, lower_rate0_ = 0.0;
 };
 
 }  // namespace ergolift::control

@@ -13,17 +13,18 @@
 
 #include "ergolift/control/coupled_sizes.hpp"
 #include "ergolift/control/io.hpp"
+#include "ergolift/scenario/defaults.hpp"
 
 namespace ergolift::safety {
 
 struct PersonCheckParameters {
-  double max_shoe_force = 3000.0;       // N per shoe
+  double max_shoe_force = scenario::defaults::person_max_shoe_force[0];  // N per shoe
   // Of the box's weight; negative: the watch is off. Off by default: on the suit's estimates
   // over DDS (the four-process lift) the hands' load read below a quarter of the box's weight
   // 30 ms into the hold although the person held the box, and hold_alone cost the lift; in
   // the simulator's person (exact shoes and momentum) 0.25 detects both hands letting go in
   // 30 ms. To be calibrated against a real suit before it is turned on.
-  double release_load_fraction = -1.0;
+  double release_load_fraction = scenario::defaults::person_release_load_fraction[0];
 };
 
 template <class S>

@@ -7,27 +7,44 @@
 //   init ──drives commanded──▶ enabling ──enabled, inputs ready, controller active──▶ hold
 //   hold ──hold_ticks in hold without a fault engaging──▶ collaborate
 //   hold | collaborate ──a watched fault persists──▶ safe_hold ──recover_ticks clear──▶ hold
-//   hold | collaborate | safe_hold ──the person's hands unloaded──▶ hold_alone
+//   hold | collaborate | safe_hold ──the person's hands unloaded, or the box tilting──▶ hold_alone
 //   hold_alone ──the person's hands loaded again, recover_ticks clear──▶ hold
-//   any ──a drive lost──▶ fault (latched)
+//   any ──a drive lost──▶ fault (latched) ──fault_lower_ticks──▶ controlled_lower
+//   safe_hold ──safe_hold_ticks without recovering──▶ controlled_lower (final)
 //
 // No state cuts the torques: a humanoid holding a box falls, and the box with it. Outside
 // collaborate the references are held (psi frozen: the robot keeps its posture with the
 // box); in hold_alone the person's grasps also leave the problem (the robot holds the box
 // alone); in fault the controller goes on with every drive that still answers, the
-// references held, and nothing returns to collaboration.
+// references held, and nothing returns to collaboration; in controlled_lower the references
+// go down to the lowest reference posture along a minimum-jerk path, the box's pose
+// following the robot's hands, and the robot stands there holding it (no state ever cuts
+// the torques: a standing humanoid is not statically stable without them).
 //
 // The watched faults, each with the ticks it must persist: fresh feedback missing from the
 // drives (feedback_lost_ticks), the person's data stale (person_stale_ticks) or invalid
 // (person_invalid_ticks), the tick not ok (qp_failure_ticks), a torque clamped to its limit
 // (clamp_ticks), an overrun (overrun_ticks), an encoder reading its velocity cannot explain
-// (encoder_ticks); an output that is not finite at once; the person's hands carrying none
-// of the box (release_ticks).
+// (encoder_ticks), the references away from the box the robot holds (references_ticks); an
+// output that is not finite at once; the person's hands carrying none of the box
+// (release_ticks).
+#include <array>
 #include <cstdint>
+
+#include "ergolift/scenario/defaults.hpp"
 
 namespace ergolift::safety {
 
-enum class SupervisorState : std::uint8_t { init = 0, enabling, hold, collaborate, safe_hold, hold_alone, fault };
+enum class SupervisorState : std::uint8_t {
+  init = 0,
+  enabling,
+  hold,
+  collaborate,
+  safe_hold,
+  hold_alone,
+  fault,
+  controlled_lower,
+};
 enum class SupervisorCause : std::uint8_t {
   none = 0,
   drives_commanded,
@@ -45,6 +62,10 @@ enum class SupervisorCause : std::uint8_t {
   encoder_implausible,
   person_released,
   person_loaded,
+  references_jump,
+  box_tilting,
+  safe_hold_timeout,
+  lowering_after_fault,
 };
 
 // What the loop knows at the end of one cycle.
@@ -62,23 +83,32 @@ struct CycleFacts {
   int torques_clamped = 0;
   bool overrun = false;            // this cycle's work ended past the next deadline
   int encoders_implausible = 0;    // joints whose position jumped more than their velocity explains
+  bool references_consistent = true;  // the box's pose from the person's hands is where the robot holds it
+  bool box_level = true;           // the box within its tilt tolerance
 };
 
-// Ticks each fault must persist before it engages the reaction (1 ms ticks).
+// Ticks each fault must persist before it engages the reaction (1 ms ticks); the defaults
+// are the scenario's (scenario/defaults.hpp, `supervisor_*`).
 struct SupervisorParameters {
   // In hold, the box held and the references frozen, before collaborating: fixed, so that
   // the references are released while the person still stands (a late release would have
   // the references catch up with a person already lifting).
-  int hold_ticks = 500;
-  int feedback_lost_ticks = 5;
-  int person_stale_ticks = 50;   // the scenario's human_state_max_age at 1 kHz
-  int qp_failure_ticks = 5;
-  int clamp_ticks = 20;
-  int overrun_ticks = 3;
-  int person_invalid_ticks = 1;  // NaN or out of range: at once (the tick runs on the last valid sample)
-  int encoder_ticks = 3;         // a single spike is replaced by the prediction; a streak is not
-  int release_ticks = 30;        // the person's hands unloaded before the robot holds the box alone
-  int recover_ticks = 200;       // in safe_hold with every fact clear, before holding again
+  int hold_ticks = ticks(scenario::defaults::supervisor_hold_ticks);
+  int feedback_lost_ticks = ticks(scenario::defaults::supervisor_feedback_lost_ticks);
+  int person_stale_ticks = ticks(scenario::defaults::supervisor_person_stale_ticks);
+  int qp_failure_ticks = ticks(scenario::defaults::supervisor_qp_failure_ticks);
+  int clamp_ticks = ticks(scenario::defaults::supervisor_clamp_ticks);
+  int overrun_ticks = ticks(scenario::defaults::supervisor_overrun_ticks);
+  int person_invalid_ticks = ticks(scenario::defaults::supervisor_person_invalid_ticks);
+  int encoder_ticks = ticks(scenario::defaults::supervisor_encoder_ticks);
+  int release_ticks = ticks(scenario::defaults::supervisor_release_ticks);
+  int references_ticks = ticks(scenario::defaults::supervisor_references_ticks);
+  int box_tilt_ticks = ticks(scenario::defaults::supervisor_box_tilt_ticks);
+  int recover_ticks = ticks(scenario::defaults::supervisor_recover_ticks);
+  int safe_hold_ticks = ticks(scenario::defaults::supervisor_safe_hold_ticks);
+  int fault_lower_ticks = ticks(scenario::defaults::supervisor_fault_lower_ticks);
+
+  static constexpr int ticks(const std::array<double, 1>& v) noexcept { return static_cast<int>(v[0]); }
 };
 
 struct Transition {
@@ -95,7 +125,7 @@ class Supervisor {
     count(f);
     const SupervisorState from = state_;
     SupervisorCause cause = SupervisorCause::none;
-    if (state_ != SupervisorState::fault && f.drive_fault) {
+    if (state_ != SupervisorState::fault && state_ != SupervisorState::controlled_lower && f.drive_fault) {
       cause = SupervisorCause::drive_fault;
       state_ = SupervisorState::fault;
     } else {
@@ -109,8 +139,9 @@ class Supervisor {
           break;
         case SupervisorState::hold:
         case SupervisorState::collaborate:
-          if (released_ >= p_.release_ticks) {
-            state_ = SupervisorState::hold_alone, cause = SupervisorCause::person_released;
+          cause = let_go();
+          if (cause != SupervisorCause::none) {
+            state_ = SupervisorState::hold_alone;
             break;
           }
           cause = watched_fault();
@@ -119,14 +150,21 @@ class Supervisor {
             state_ = SupervisorState::collaborate, cause = SupervisorCause::hold_settled;
           break;
         case SupervisorState::safe_hold:
-          if (released_ >= p_.release_ticks) state_ = SupervisorState::hold_alone, cause = SupervisorCause::person_released;
+          cause = let_go();
+          if (cause != SupervisorCause::none) state_ = SupervisorState::hold_alone;
           else if (clear_ >= p_.recover_ticks) state_ = SupervisorState::hold, cause = SupervisorCause::recovered;
+          else if (in_state_ + 1 >= p_.safe_hold_ticks)
+            state_ = SupervisorState::controlled_lower, cause = SupervisorCause::safe_hold_timeout;
           break;
         case SupervisorState::hold_alone:
           if (loaded_ >= p_.recover_ticks && clear_ >= p_.recover_ticks)
             state_ = SupervisorState::hold, cause = SupervisorCause::person_loaded;
           break;
         case SupervisorState::fault:
+          if (in_state_ + 1 >= p_.fault_lower_ticks)
+            state_ = SupervisorState::controlled_lower, cause = SupervisorCause::lowering_after_fault;
+          break;
+        case SupervisorState::controlled_lower:
           break;
       }
     }
@@ -152,8 +190,10 @@ class Supervisor {
   // first hold, before any collaboration, the person stands still and they are held.
   [[nodiscard]] bool references_follow_robot() const noexcept {
     return (state_ == SupervisorState::hold && collaborated_) || state_ == SupervisorState::safe_hold ||
-           state_ == SupervisorState::fault;
+           state_ == SupervisorState::fault || state_ == SupervisorState::controlled_lower;
   }
+  // The references going down to the lowest posture along a minimum-jerk path.
+  [[nodiscard]] bool lowering() const noexcept { return state_ == SupervisorState::controlled_lower; }
   [[nodiscard]] const SupervisorParameters& parameters() const noexcept { return p_; }
 
  private:
@@ -164,6 +204,8 @@ class Supervisor {
     person_bad_ = running && !f.person_ok ? person_bad_ + 1 : 0;
     person_invalid_ = running && !f.person_valid ? person_invalid_ + 1 : 0;
     encoder_bad_ = running && f.encoders_implausible > 0 ? encoder_bad_ + 1 : 0;
+    references_bad_ = running && !f.references_consistent ? references_bad_ + 1 : 0;
+    tilted_ = running && !f.box_level ? tilted_ + 1 : 0;
     // Unloaded hands count only on valid, fresh data (stale data says nothing about them).
     released_ = running && f.person_ok && f.person_valid && !f.person_loaded ? released_ + 1 : 0;
     loaded_ = running && f.person_loaded ? loaded_ + 1 : 0;
@@ -174,10 +216,17 @@ class Supervisor {
     // Clear: nothing wrong now but the drives' feedback and the clock, whose single misses
     // (two loops on their own clocks drifting in phase) are clear while short of their streaks.
     const bool clear = !f.drive_fault && (!running || (f.person_ok && f.person_valid && f.tick_ok)) &&
-                       f.outputs_finite && f.encoders_implausible == 0 &&
+                       f.outputs_finite && f.encoders_implausible == 0 && f.references_consistent && f.box_level &&
                        f.torques_clamped == 0 && feedback_lost_ < p_.feedback_lost_ticks &&
                        overruns_ < p_.overrun_ticks;
     clear_ = clear ? clear_ + 1 : 0;
+  }
+
+  // The person let go: their hands unloaded, or the box tilting about the robot's holds.
+  [[nodiscard]] SupervisorCause let_go() const noexcept {
+    if (released_ >= p_.release_ticks) return SupervisorCause::person_released;
+    if (tilted_ >= p_.box_tilt_ticks) return SupervisorCause::box_tilting;
+    return SupervisorCause::none;
   }
 
   [[nodiscard]] SupervisorCause watched_fault() const noexcept {
@@ -187,6 +236,7 @@ class Supervisor {
     if (person_invalid_ >= p_.person_invalid_ticks) return SupervisorCause::person_invalid;
     if (person_bad_ >= p_.person_stale_ticks) return SupervisorCause::person_stale;
     if (encoder_bad_ >= p_.encoder_ticks) return SupervisorCause::encoder_implausible;
+    if (references_bad_ >= p_.references_ticks) return SupervisorCause::references_jump;
     if (clamped_ >= p_.clamp_ticks) return SupervisorCause::torque_clamps;
     if (overruns_ >= p_.overrun_ticks) return SupervisorCause::overruns;
     return SupervisorCause::none;
@@ -196,7 +246,7 @@ class Supervisor {
   SupervisorState state_ = SupervisorState::init;
   int in_state_ = 0;
   int feedback_lost_ = 0, person_bad_ = 0, tick_failed_ = 0, clamped_ = 0, overruns_ = 0, clear_ = 0;
-  int person_invalid_ = 0, encoder_bad_ = 0, released_ = 0, loaded_ = 0;
+  int person_invalid_ = 0, encoder_bad_ = 0, released_ = 0, loaded_ = 0, references_bad_ = 0, tilted_ = 0;
   bool not_finite_ = false;
   bool collaborated_ = false;
 };
@@ -210,6 +260,7 @@ inline const char* to_string(SupervisorState s) noexcept {
     case SupervisorState::safe_hold: return "safe_hold";
     case SupervisorState::hold_alone: return "hold_alone";
     case SupervisorState::fault: return "fault";
+    case SupervisorState::controlled_lower: return "controlled_lower";
   }
   return "?";
 }
@@ -232,6 +283,10 @@ inline const char* to_string(SupervisorCause c) noexcept {
     case SupervisorCause::encoder_implausible: return "an encoder jumping more than its velocity explains";
     case SupervisorCause::person_released: return "the person's hands let go of the box";
     case SupervisorCause::person_loaded: return "the person's hands carry the box again";
+    case SupervisorCause::references_jump: return "the references left the box where the robot holds it";
+    case SupervisorCause::box_tilting: return "the box tilting (the person let go)";
+    case SupervisorCause::safe_hold_timeout: return "safe hold did not recover";
+    case SupervisorCause::lowering_after_fault: return "a drive lost: lowering the box";
   }
   return "?";
 }

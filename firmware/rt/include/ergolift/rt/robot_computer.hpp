@@ -14,7 +14,7 @@
 //           ticks on them (activated on the first run cycle) as the supervisor's state asks
 //           (references held outside collaborate, the person's grasps released in
 //           hold_alone), and its torques go out, each clamped to its drive's effort limit
-//           (safety::TorqueClamp; the clamped joints counted);
+//           and its rate limit (safety::TorqueClamp; the clamped joints counted);
 //     then the supervisor steps on the cycle's facts (safety/supervisor.hpp); its
 //     transitions are kept in a fixed log for the caller to report.
 // After configure(), cycle() allocates nothing, throws nothing and takes no lock.
@@ -81,6 +81,9 @@ class RobotComputer {
     supervisor_ = safety::Supervisor(safety.supervisor);
     person_check_ = safety::PersonCheck<S>(safety.person);
     encoder_check_ = safety::EncoderCheck<S::Robot::n_joints>(safety.encoder_tolerance);
+    clamp_ = safety::TorqueClamp<typename S::Robot>(safety.torque_rate_limit, p.period);
+    reference_tolerance_ = safety.reference_tolerance;
+    box_tilt_tolerance_ = safety.box_tilt_tolerance;
     if (controller_->configure(p, clock) != control::ControllerStatus::ok) {
       error = drives.path + ": the controller rejected the scenario's parameters";
       return false;
@@ -136,6 +139,7 @@ class RobotComputer {
     controller_->hold_references(supervisor_.references_held());
     controller_->follow_own_hands(supervisor_.references_follow_robot());
     controller_->release_person_grasps(supervisor_.person_grasps_released());
+    controller_->lower_references(supervisor_.lowering());
     r.tick = controller_->tick(*in_, *out_);
     r.torques_clamped = clamp_.apply(out_->tau_robot);
     r.ready = true;
@@ -180,6 +184,10 @@ class RobotComputer {
     f.torques_clamped = r.torques_clamped;
     f.overrun = context.overrun;
     f.encoders_implausible = r.encoders_replaced;
+    // The references are the person's hands; once the person let go they say nothing.
+    f.references_consistent = !active_ || supervisor_.person_grasps_released() ||
+                              out_->reference_discrepancy <= reference_tolerance_;
+    f.box_level = !active_ || out_->object_tilt <= box_tilt_tolerance_;
     r.transition = supervisor_.step(f);
     if (r.transition.changed) transitions_.add(cycle_, r.transition);
     ++cycle_;
@@ -196,6 +204,8 @@ class RobotComputer {
   safety::TransitionLog transitions_;
   std::uint64_t cycle_ = 0;
   std::int64_t last_now_ns_ = 0;
+  double reference_tolerance_ = scenario::defaults::reference_tolerance[0];
+  double box_tilt_tolerance_ = scenario::defaults::box_tilt_tolerance[0];
   bool active_ = false;
 };
 

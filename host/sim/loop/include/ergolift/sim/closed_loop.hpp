@@ -18,6 +18,7 @@
 #include <memory>
 #include <vector>
 
+#include "ergolift/config/safety_config.hpp"
 #include "ergolift/config/standing_scene.hpp"
 #include "ergolift/sim/closed_loop_measures.hpp"
 #include "ergolift/sim/closed_loop_setup.hpp"
@@ -53,6 +54,8 @@ void supervisor_into_report(RobotComputerLink<S>& link, double dt, SimReport& re
   }
   report.supervisor_final_state = safety::to_string(computer.supervisor().state());
   report.encoder_readings_replaced = computer.encoder_check().replaced();
+  report.torque_rate_max = computer.clamp().largest_step() / dt;
+  report.torque_rate_limited_ticks = computer.clamp().rate_limited_ticks();
   if (link.lossy()) report.can_frames_lost = link.lossy()->lost();
 }
 
@@ -90,7 +93,8 @@ struct ClosedLoop {
     // The person's DDS threads exist before the world's thread takes its real-time priority.
     std::unique_ptr<PersonBroadcast<S>> broadcast;
     if (opt.human != "none") broadcast = std::make_unique<PersonBroadcast<S>>(opt.human, opt.human_rate, dt);
-    stepper.connect_drives(opt, postures, params);
+    stepper.connect_drives(opt, postures, params,
+                           config::safety_parameters(setup.scenario.parameters, setup.scenario.path + ": parameters."));
 
     if (broadcast) stepper.on_held_period([&] { broadcast->offer(person.tick(), 0.0, true); });
     FaultInjector<S> faults(parse_faults(opt.inject), stepper.link(),

@@ -54,7 +54,8 @@ class ClosedLoopStepper {
   // With `--drives memory|udp`, the robot's joints are read from and commanded to the world
   // through the robot computer's CAN stack with the scenario's drives section.
   void connect_drives(const SimOptions& opt, const std::vector<Eigen::VectorXd>& postures,
-                      const control::ControllerParameters<S>& params) {
+                      const control::ControllerParameters<S>& params, const safety::SafetyParameters& safety) {
+    clamp_ = safety::TorqueClamp<typename S::Robot>(safety.torque_rate_limit, params.period);
     if (opt.drives == "none") {
       if (!opt.trace_dir.empty())
         throw ergolift::InputError("--record-trace: a trace records the robot computer's CAN traffic: use --drives memory");
@@ -80,6 +81,7 @@ class ClosedLoopStepper {
     lo.trace_dir = opt.trace_dir;
     lo.references_joints.assign(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
     lo.references = postures;
+    lo.safety = safety;
     lo.timeout_ms = opt.robot_computer_timeout_ms;
     lo.startup_timeout_ms = opt.robot_computer_startup_ms;
     link_ = std::make_unique<RobotComputerLink<S>>(lo, drives.config, params);

@@ -15,6 +15,9 @@
 //   overrun:MS               the robot computer misses MS ms of cycles (the drives keep
 //                            their last torques), then runs late-flagged
 //   heavy_box:KG             the world's box weighs KG (the controller's model does not know)
+//   ref_jump:M[:S]           the person's data jump M m forward (inertial x; the robot's
+//                            references, the person's hands, with them) for S s (default: for
+//                            good) while the person and the box stay where they are
 //
 // Parsing throws ergolift::InputError naming the option, the entry and the field.
 #include <cmath>
@@ -41,13 +44,15 @@ enum class FaultKind : std::uint8_t {
   encoder_spike,
   overrun,
   heavy_box,
+  ref_jump,
 };
 
 struct Fault {
   FaultKind kind = FaultKind::let_go;
   std::string text;      // as given
   double time = 0.0;     // s
-  double value = 0.0;    // the numeric argument (duration s, probability, cycles, rad, ms, kg; let_go: hands)
+  double value = 0.0;    // the numeric argument (duration s, probability, cycles, rad, ms, kg, m; let_go: hands)
+  double duration = -1.0;  // s (ref_jump; negative: for good)
   std::string target;    // a bus or a joint name
 };
 
@@ -65,6 +70,7 @@ inline const char* fault_name(FaultKind k) {
     case FaultKind::encoder_spike: return "encoder_spike";
     case FaultKind::overrun: return "overrun";
     case FaultKind::heavy_box: return "heavy_box";
+    case FaultKind::ref_jump: return "ref_jump";
   }
   return "?";
 }
@@ -156,10 +162,15 @@ inline std::vector<Fault> parse_faults(const std::string& spec) {
     } else if (name == "heavy_box") {
       f.kind = FaultKind::heavy_box;
       f.value = number(1, "a mass in kg", 0.01, 1e3);
+    } else if (name == "ref_jump") {
+      f.kind = FaultKind::ref_jump;
+      f.value = number(1, "a distance in m", -10.0, 10.0);
+      if (parts.size() > 2) f.duration = number(2, "a duration in s", 1e-3, 1e4);
+      max_parts = 3;
     } else {
       throw ergolift::InputError("--inject: '" + entry + "': '" + name +
                                  "' is not a fault (let_go, person_stop, person_nan, can_loss, can_burst, bus_off, "
-                                 "heartbeat_lost, emcy, qp_infeasible, encoder_spike, overrun, heavy_box)");
+                                 "heartbeat_lost, emcy, qp_infeasible, encoder_spike, overrun, heavy_box, ref_jump)");
     }
     if (parts.size() > max_parts)
       throw ergolift::InputError("--inject: '" + entry + "': " + name + " takes at most " + std::to_string(max_parts - 1) +

@@ -69,6 +69,7 @@ class FaultInjector {
       link_->set_person_fresh(true);
     }
     if (t < nan_until_) in.q_human.s(0) = std::numeric_limits<double>::quiet_NaN();
+    if (t >= jump_from_ && (jump_until_ < 0.0 || t < jump_until_)) in.q_human.p_IB.x() += jump_;
   }
 
  private:
@@ -135,6 +136,11 @@ class FaultInjector {
       case FaultKind::heavy_box:
         world.set_object_mass(f.value);
         break;
+      case FaultKind::ref_jump:
+        jump_ = f.value;
+        jump_from_ = t;
+        jump_until_ = f.duration < 0.0 ? -1.0 : t + f.duration;
+        break;
     }
   }
 
@@ -144,6 +150,7 @@ class FaultInjector {
   std::vector<bool> done_;
   std::unique_ptr<Inputs> frozen_;
   double stop_from_ = 0.0, stop_until_ = -1.0, nan_until_ = -1.0;
+  double jump_ = 0.0, jump_from_ = std::numeric_limits<double>::infinity(), jump_until_ = -1.0;
   int qp_ticks_left_ = 0, saved_max_iterations_ = 200;
   bool restore_qp_ = false;
 };

@@ -38,6 +38,7 @@ struct RobotComputerLinkOptions {
   std::string trace_dir;          // memory: record a trace into this folder
   std::vector<std::string> references_joints;  // for the trace's references.yaml
   std::vector<Eigen::VectorXd> references;
+  safety::SafetyParameters safety;  // memory: the scenario's (config::safety_parameters)
   int timeout_ms = 10000;         // udp: longest wait for the robot computer
   int startup_timeout_ms = 60000; // udp: longest wait for it to start answering
 };
@@ -65,7 +66,7 @@ class RobotComputerLink {
       master_end_ = &bus_->attach(4096);
       drives_end_ = &bus_->attach(4096);
       computer_ = std::make_unique<rt::RobotComputer<S>>();
-      if (!computer_->configure(drives, params, error)) throw std::invalid_argument(error);
+      if (!computer_->configure(drives, params, error, nullptr, o.safety)) throw std::invalid_argument(error);
       lossy_ = std::make_unique<LossyTransport>(*master_end_);
       if (!o.trace_dir.empty())
         recording_ = std::make_unique<platform::RecordingTransport>(*lossy_, interfaces_);

@@ -230,6 +230,10 @@ struct SimReport {
   std::vector<SupervisorEvent> supervisor_events;
   std::string supervisor_final_state;
   std::uint64_t can_frames_lost = 0, encoder_readings_replaced = 0;
+  // The largest change of a joint's torque between two commands, in effort limits per second
+  // (before the rate limit), and the ticks the rate limit changed a command.
+  double torque_rate_max = 0.0;
+  std::uint64_t torque_rate_limited_ticks = 0;
 };
 
 // Runs the paper scenario. Throws ergolift::InputError / std::runtime_error on bad input.
