@@ -62,17 +62,18 @@ struct LockstepRun {
 // The lift over the tunnel. With `foreign`, a process-local sender that is not the
 // simulator throws datagrams at the robot computer's two ports all through the lift: random
 // bytes, well-formed stop messages and sensor messages of another layout.
-LockstepRun lockstep_lift(bool foreign) {
+LockstepRun lockstep_lift(bool foreign, const std::string& inject = "") {
   LockstepRun run;
   const std::vector<std::uint16_t> p = free_ports(4);
   if (p.size() != 4u) return run;
   const fs::path dir = fs::temp_directory_path() / ("ergolift_cross_process_" + std::to_string(getpid()) +
-                                                    (foreign ? "_foreign" : ""));
+                                                    (foreign ? "_foreign" : "") + (inject.empty() ? "" : "_inject"));
   fs::remove_all(dir);
   fs::create_directories(dir);
   SimOptions opt = lift("udp:" + std::to_string(p[0]) + ":" + std::to_string(p[1]));
   opt.sensors = "udp:" + std::to_string(p[2]) + ":" + std::to_string(p[3]);
   opt.references_out = (dir / "references.yaml").string();
+  opt.inject = inject;
   std::thread sim([&] {
     try {
       run.report = ergolift::sim::run_paper_simulation(opt);
@@ -186,6 +187,27 @@ TEST(CrossProcess, ForeignDatagramsDuringTheLiftChangeNothing) {
       << run.rt_out;
   EXPECT_EQ(run.sent, 10000u);
   EXPECT_EQ(std::stoull(m[1].str()), run.sent);
+}
+
+// Malformed datagrams from the robot computer's own peer (the simulator's socket), two
+// before each run cycle's message from 0.5 s — random bytes, truncated sensor messages,
+// reports, sensor messages of another layout — change nothing: each is dropped and counted.
+TEST(CrossProcess, MalformedDatagramsFromThePeerDuringTheLiftChangeNothing) {
+  const SimReport memory = ergolift::sim::run_paper_simulation(lift("memory"));
+  ASSERT_FALSE(memory.failed) << memory.failure;
+  const LockstepRun run = lockstep_lift(false, "peer_garbage:2@0.5");
+  ASSERT_TRUE(run.sim_error.empty()) << run.sim_error;
+  EXPECT_EQ(run.rt_status, 0) << run.rt_out;
+  ASSERT_FALSE(run.report.failed) << run.report.failure;
+  expect_same_measures(run.report, memory);
+  std::printf("%llu malformed datagrams sent by the peer; ergolift-rt: %s",
+              static_cast<unsigned long long>(run.report.peer_malformed_sent), run.rt_out.c_str());
+  EXPECT_GE(run.report.peer_malformed_sent, 10000u);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(run.rt_out, m, std::regex(R"(sensors: ([0-9]+) malformed and ([0-9]+) of another layout dropped)")))
+      << run.rt_out;
+  EXPECT_EQ(std::stoull(m[1].str()) + std::stoull(m[2].str()), run.report.peer_malformed_sent);
+  EXPECT_EQ(std::stoull(m[2].str()), run.report.peer_malformed_sent / 4);
 }
 
 // Without a robot computer the simulator gives up with a clear error, not a hang.

@@ -36,3 +36,9 @@ add_executable(sim_fault_injection_test fault_injection_test.cpp)
 target_link_libraries(sim_fault_injection_test PRIVATE ergolift_sim_loop GTest::gtest_main)
 target_compile_definitions(sim_fault_injection_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
 gtest_discover_tests(sim_fault_injection_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The long run, short (a dozen varied cycles; ergolift sim --motion cycles:400 is the hour).
+add_executable(sim_long_run_test long_run_test.cpp)
+target_link_libraries(sim_long_run_test PRIVATE ergolift_sim_loop GTest::gtest_main)
+target_compile_definitions(sim_long_run_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
+gtest_discover_tests(sim_long_run_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

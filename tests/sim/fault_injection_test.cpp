@@ -109,7 +109,8 @@ TEST(FaultSuite, EveryFaultWhileLoweringInTheUpAndDownMotionLeavesTheRobotUp) { 
 
 TEST(FaultSuite, TheSpecificationIsCheckedBeforeAnythingRuns) {
   for (const char* bad : {"let_go:one", "let_go:three@1", "person_stop@1", "person_stop:x@1", "warp:1@2",
-                          "can_loss:2@1", "person_nan:0.1@-1", "overrun:5:6@1"})
+                          "can_loss:2@1", "person_nan:0.1@-1", "overrun:5:6@1", "peer_garbage:0@1", "ref_jump:x@1",
+                          "ref_jump:0.2:0@1"})
     EXPECT_THROW(ergolift::sim::parse_faults(bad), ergolift::InputError) << bad;
   const auto f = ergolift::sim::parse_faults("can_burst:20:left_leg@2.5,encoder_spike:l_knee:0.2@3");
   ASSERT_EQ(f.size(), 2u);
@@ -124,6 +125,8 @@ TEST(FaultSuite, TheSpecificationIsCheckedBeforeAnythingRuns) {
   opt.inject = "bus_off:no_such_bus@1";
   EXPECT_THROW(ergolift::sim::run_paper_simulation(opt), ergolift::InputError);
   opt.inject = "emcy:no_such_joint@1";
+  EXPECT_THROW(ergolift::sim::run_paper_simulation(opt), ergolift::InputError);
+  opt.inject = "peer_garbage:2@1";  // over udp only
   EXPECT_THROW(ergolift::sim::run_paper_simulation(opt), ergolift::InputError);
   opt.drives = "none";
   opt.inject = "emcy:torso_yaw@1";

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -77,6 +78,21 @@ PathMotion PathMotion::up_and_down(std::vector<HumanPose> nodes, int cycles) {
     s.push_back({t += 1.0, 1.0});
     s.push_back({t += 3.0, 0.0});
     s.push_back({t += 1.0, 0.0});
+  }
+  return PathMotion(std::move(nodes), std::move(s));
+}
+
+PathMotion PathMotion::varied_cycles(std::vector<HumanPose> nodes, int cycles, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> travel(2.5, 4.0), hold(0.5, 2.0), top(0.8, 1.0);
+  std::vector<Stop> s{{0.0, 0.0}, {1.0, 0.0}};
+  double t = 1.0;
+  for (int c = 0; c < cycles; ++c) {
+    const double w = top(rng);
+    s.push_back({t += travel(rng), w});
+    s.push_back({t += hold(rng), w});
+    s.push_back({t += travel(rng), 0.0});
+    s.push_back({t += hold(rng), 0.0});
   }
   return PathMotion(std::move(nodes), std::move(s));
 }

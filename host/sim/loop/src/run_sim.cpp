@@ -39,7 +39,7 @@ std::string quoted(const std::string& s) {
 }
 
 constexpr const char* kUsage =
-    "usage: ergolift-sim [--scenario FILE] [--motion lift|updown|FILE] [--out DIR] [--json]\n"
+    "usage: ergolift-sim [--scenario FILE] [--motion lift|updown|cycles:N[:SEED]|FILE] [--out DIR] [--json]\n"
     "                    [--references FILE [--planned-subdivisions N]]\n"
     "                    [--duration S] [--shoe-noise N,NM] [--seed K]\n"
     "                    [--robot-heights LOW,HIGH] [--robot-reach whole-body|arms]\n"
@@ -65,9 +65,13 @@ constexpr const char* kUsage =
     "  --human publishes the person over DDS at --human-rate (default 100 Hz): their true\n"
     "  state as `ergolift stream` does (state), or what the suit and shoes measure (suit: ROS 2\n"
     "  sensor_msgs/Imu and geometry_msgs/WrenchStamped, for `ergolift stream --input dds`).\n"
-    "  --inject (with --drives memory) injects faults into the run at their times, e.g.\n"
-    "  let_go:one@2.5,person_stop:1@3 (the list: host/sim/loop/README.md); the report gives the\n"
-    "  robot computer's supervisor's transitions and its final state.\n"
+    "  --inject (with --drives memory; over udp only peer_garbage) injects faults into the\n"
+    "  run at their times, e.g. let_go:one@2.5,person_stop:1@3 (the list:\n"
+    "  host/sim/loop/README.md); the report gives the robot computer's supervisor's\n"
+    "  transitions and its final state. --motion cycles:N[:SEED] is the long run: N lifts and\n"
+    "  lowerings with the person's timing varied; report.json's long_run gives psi, the box's\n"
+    "  height and the robot's joints at each return to the bottom against the first, the\n"
+    "  memory and the compute per tick at the start and at the end.\n"
     "  Exit status 1\n"
     "  when the lift fails (robot falls, box drops, QP fails persistently), 2 on bad input\n"
     "  or when the plots cannot be made.\n";
@@ -306,6 +310,18 @@ std::string report_json(const SimReport& r) {
     << ", " << num(r.human_hand_height[1]) << "]},\n"
     << "  \"advancement_gain\": " << num(r.advancement_gain) << ",\n";
   if (r.torque_clamped_ticks > 0) o << "  \"torque_clamped_ticks\": " << r.torque_clamped_ticks << ",\n";
+  if (r.peer_malformed_sent > 0) o << "  \"peer_malformed_datagrams_sent\": " << r.peer_malformed_sent << ",\n";
+  if (r.long_run)
+    o << "  \"long_run\": {\"cycles\": " << r.long_run_cycles << ", \"psi_at_bottom\": [" << num(r.long_run_psi_at_bottom[0])
+      << ", " << num(r.long_run_psi_at_bottom[1]) << "], \"psi_drift\": " << num(r.long_run_psi_drift)
+      << ", \"box_height_at_bottom_m\": [" << num(r.long_run_box_height_at_bottom[0]) << ", "
+      << num(r.long_run_box_height_at_bottom[1]) << "], \"box_height_drift_m\": " << num(r.long_run_box_height_drift)
+      << ", \"posture_drift_rad\": " << num(r.long_run_posture_drift)
+      << ", \"foot_drift_m\": " << num(r.long_run_foot_drift) << ", \"rss_mb\": {\"first\": "
+      << num(r.long_run_rss_mb[0]) << ", \"last\": " << num(r.long_run_rss_mb[1]) << ", \"max\": " << num(r.long_run_rss_mb[2])
+      << "}, \"tick_compute_ms_first_tenth\": {\"p50\": " << num(r.long_run_tick_ms_first[0]) << ", \"p99\": "
+      << num(r.long_run_tick_ms_first[1]) << "}, \"tick_compute_ms_last_tenth\": {\"p50\": " << num(r.long_run_tick_ms_last[0])
+      << ", \"p99\": " << num(r.long_run_tick_ms_last[1]) << "}},\n";
   if (!r.supervisor_final_state.empty()) {
     o << "  \"supervisor\": {\"inject\": " << quoted(r.inject) << ", \"final_state\": " << quoted(r.supervisor_final_state)
       << ", \"can_frames_lost\": " << r.can_frames_lost << ", \"encoder_readings_replaced\": " << r.encoder_readings_replaced
@@ -367,6 +383,19 @@ std::string report_summary(const SimReport& r) {
         static_cast<unsigned long long>(r.torque_clamped_ticks));
   if (!r.supervisor_final_state.empty()) {
     if (!r.inject.empty()) t += "  faults injected: " + r.inject + "\n";
+    if (r.peer_malformed_sent > 0)
+      t += "  malformed datagrams sent to the robot computer: " + std::to_string(r.peer_malformed_sent) + "\n";
+    if (r.long_run) {
+      char b[512];
+      std::snprintf(b, sizeof b,
+                    "  long run: %d bottom holds; against the first: psi %.4f, box height %.2f mm, robot joints "
+                    "%.4f rad, its foot %.1f mm at most; memory %.1f -> %.1f MB (max %.1f); compute per tick p50/p99 %.3f/%.3f ms "
+                    "in the first tenth, %.3f/%.3f ms in the last\n",
+                    r.long_run_cycles, r.long_run_psi_drift, r.long_run_box_height_drift * 1e3, r.long_run_posture_drift,
+                    r.long_run_foot_drift * 1e3, r.long_run_rss_mb[0], r.long_run_rss_mb[1], r.long_run_rss_mb[2], r.long_run_tick_ms_first[0],
+                    r.long_run_tick_ms_first[1], r.long_run_tick_ms_last[0], r.long_run_tick_ms_last[1]);
+      t += b;
+    }
     t += "  supervisor:";
     for (const auto& e : r.supervisor_events) {
       if (e.to == "enabling" || (e.to == "hold" && e.from == "enabling")) continue;
@@ -442,8 +471,9 @@ int run_sim(int argc, char** argv) {
     SimOptions& opt = cl.opt;
     std::filesystem::create_directories(cl.out_dir);
     opt.references_out = (std::filesystem::path(cl.out_dir) / "references.yaml").string();
-    if (opt.motion != "lift" && opt.motion != "updown" && !std::filesystem::exists(opt.motion))
-      throw ergolift::InputError("--motion: '" + opt.motion + "' is neither lift, updown nor a file");
+    if (opt.motion != "lift" && opt.motion != "updown" && opt.motion.rfind("cycles:", 0) != 0 &&
+        !std::filesystem::exists(opt.motion))
+      throw ergolift::InputError("--motion: '" + opt.motion + "' is neither lift, updown, cycles:N nor a file");
     std::vector<SimSample> log;
     const bool tty = isatty(fileno(stderr));
     const SimReport r = run_paper_simulation(opt, &log, [&](double t, double d, const SimSample& s) {

@@ -24,6 +24,7 @@
 #include "ergolift/sim/closed_loop_setup.hpp"
 #include "ergolift/sim/closed_loop_stepper.hpp"
 #include "ergolift/sim/fault_injector.hpp"
+#include "ergolift/sim/long_run.hpp"
 #include "ergolift/sim/person_broadcast.hpp"
 #include "ergolift/sim/person_driver.hpp"
 #include "ergolift/sim/reference_sources.hpp"
@@ -73,6 +74,8 @@ struct ClosedLoop {
     const ClosedLoopSetup<S> setup(opt, robot_arms, human_arms);
     const std::vector<HumanPose> path = person_path(setup);
     std::unique_ptr<HumanMotion> motion = make_human_motion<S>(opt.motion, path);
+    std::vector<PathMotion::Stop> cycle_stops;
+    if (opt.motion.rfind("cycles:", 0) == 0) cycle_stops = dynamic_cast<const PathMotion&>(*motion).stops();
     const double duration = opt.duration > 0.0 ? opt.duration : motion->duration();
     const std::vector<Eigen::VectorXd> postures = robot_reference_postures(setup, path);
     control::ControllerParameters<S> params = config::controller_parameters<S>(setup.scenario, postures);
@@ -104,6 +107,8 @@ struct ClosedLoop {
     auto out = std::make_unique<control::ControllerOutputs<S>>();
     SensorModel<S> sensors(opt, setup.scenario.parameters.at("object_estimate_robot_weight").at(0));
     const int n_ticks = static_cast<int>(std::lround(duration / dt));
+    std::unique_ptr<LongRunMeasures> long_run;
+    if (!cycle_stops.empty()) long_run = std::make_unique<LongRunMeasures>(bottom_hold_ends(cycle_stops, dt), n_ticks, dt);
     ClosedLoopMeasures<S> measured(opt, dt, n_ticks, params.advancement_gain, setup.q_robot_start, postures.back(),
                                    path.front(), path.back(), stepper.world().robot_root_height());
     for (int k = 0; k < n_ticks; ++k) {
@@ -119,12 +124,18 @@ struct ClosedLoop {
       // Measures of the state the step started from.
       const SimSample smp = measured.sample(k, t, period.status, *in, *out, stepper.world(), at_t);
       if (log && k % std::max(1, opt.log_every) == 0) log->push_back(smp);
+      if (long_run && long_run->tick(k, period.tick_ms)) {
+        const auto feet = stepper.world().robot_feet();
+        const double* p_foot = stepper.world().data()->geom_xpos + 3 * feet.front().geom;
+        long_run->sample(out->psi, smp.p_object[2], in->q_robot.s, Eigen::Vector3d(p_foot[0], p_foot[1], p_foot[2]));
+      }
       if (progress && k % 100 == 0) progress(t, duration, smp);
       if (measured.failed(stepper.world(), *out, smp)) break;
     }
     stepper.finish(measured.report().ticks);
     SimReport report = measured.finish(wall0);
     sensors.fill(report);
+    if (long_run) long_run->fill(report);
     if (const auto* link = stepper.realtime()) {
       report.realtime = true;
       const auto& c = link->clock_statistics();
@@ -140,6 +151,7 @@ struct ClosedLoop {
     report.inject = opt.inject;
     if (auto* link = stepper.link(); link != nullptr && link->computer() != nullptr)
       supervisor_into_report(*link, dt, report);
+    if (auto* link = stepper.link(); link != nullptr) report.peer_malformed_sent = link->malformed_sent();
     return report;
   }
 };

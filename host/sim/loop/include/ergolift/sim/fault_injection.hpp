@@ -15,6 +15,8 @@
 //   overrun:MS               the robot computer misses MS ms of cycles (the drives keep
 //                            their last torques), then runs late-flagged
 //   heavy_box:KG             the world's box weighs KG (the controller's model does not know)
+//   peer_garbage:N           (--drives udp) N malformed datagrams from the simulator's own
+//                            socket, the robot computer's peer, before each cycle's message
 //   ref_jump:M[:S]           the person's data jump M m forward (inertial x; the robot's
 //                            references, the person's hands, with them) for S s (default: for
 //                            good) while the person and the box stay where they are
@@ -45,6 +47,7 @@ enum class FaultKind : std::uint8_t {
   overrun,
   heavy_box,
   ref_jump,
+  peer_garbage,
 };
 
 struct Fault {
@@ -71,6 +74,7 @@ inline const char* fault_name(FaultKind k) {
     case FaultKind::overrun: return "overrun";
     case FaultKind::heavy_box: return "heavy_box";
     case FaultKind::ref_jump: return "ref_jump";
+    case FaultKind::peer_garbage: return "peer_garbage";
   }
   return "?";
 }
@@ -167,10 +171,13 @@ inline std::vector<Fault> parse_faults(const std::string& spec) {
       f.value = number(1, "a distance in m", -10.0, 10.0);
       if (parts.size() > 2) f.duration = number(2, "a duration in s", 1e-3, 1e4);
       max_parts = 3;
+    } else if (name == "peer_garbage") {
+      f.kind = FaultKind::peer_garbage;
+      f.value = std::round(number(1, "a number of datagrams per cycle", 1, 100));
     } else {
       throw ergolift::InputError("--inject: '" + entry + "': '" + name +
                                  "' is not a fault (let_go, person_stop, person_nan, can_loss, can_burst, bus_off, "
-                                 "heartbeat_lost, emcy, qp_infeasible, encoder_spike, overrun, heavy_box, ref_jump)");
+                                 "heartbeat_lost, emcy, qp_infeasible, encoder_spike, overrun, heavy_box, ref_jump, peer_garbage)");
     }
     if (parts.size() > max_parts)
       throw ergolift::InputError("--inject: '" + entry + "': " + name + " takes at most " + std::to_string(max_parts - 1) +

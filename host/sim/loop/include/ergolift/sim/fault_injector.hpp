@@ -30,6 +30,11 @@ class FaultInjector {
     if (!faults_.empty() && link_ == nullptr)
       throw ergolift::InputError("--inject: faults are injected with the robot computer in the loop: use --drives memory");
     for (const Fault& f : faults_) {
+      // Over udp the robot computer runs in its own process: only its inputs can be faulted.
+      if ((f.kind == FaultKind::peer_garbage) != link_->over_udp())
+        throw ergolift::InputError("--inject: '" + f.text + "': " +
+                                   (link_->over_udp() ? "with --drives udp only peer_garbage is injected (the rest: --drives memory)"
+                                                      : "peer_garbage is injected with --drives udp"));
       const bool bus = f.kind == FaultKind::bus_off || (f.kind == FaultKind::can_burst && !f.target.empty());
       if (bus && link_->bus_index(f.target) < 0)
         throw ergolift::InputError("--inject: '" + f.text + "': '" + f.target + "' is not a bus of the scenario's drives");
@@ -135,6 +140,9 @@ class FaultInjector {
         break;
       case FaultKind::heavy_box:
         world.set_object_mass(f.value);
+        break;
+      case FaultKind::peer_garbage:
+        link_->send_malformed(static_cast<int>(f.value));
         break;
       case FaultKind::ref_jump:
         jump_ = f.value;

@@ -13,6 +13,9 @@
 // node crossings of a 0.35 → 0.75 m lift).
 //   lift    hold `low` 1 s, rise to `high` in 3 s, hold 2 s                    (6 s)
 //   updown  hold `low` 1 s, then twice: rise 3 s, hold 1 s, lower 3 s, hold 1 s (17 s)
+//   cycles:N[:SEED]  hold `low` 1 s, then N cycles of rise, hold, lower, hold with the
+//           person's timing varied (each rise and lowering 2.5–4 s, each hold 0.5–2 s,
+//           the top at 80–100 % of the path, drawn from SEED, default 1): the long run
 // `low` and `high` are the person's postures with the hands at the box's handles at its
 // lowest and highest height; the nodes between keep the feet where they are.
 //
@@ -58,6 +61,8 @@ class PathMotion final : public HumanMotion {
 
   static PathMotion lift(std::vector<HumanPose> nodes);
   static PathMotion up_and_down(std::vector<HumanPose> nodes, int cycles = 2);
+  static PathMotion varied_cycles(std::vector<HumanPose> nodes, int cycles, unsigned seed);
+  [[nodiscard]] const std::vector<Stop>& stops() const { return stops_; }
 
  private:
   std::vector<HumanPose> nodes_;

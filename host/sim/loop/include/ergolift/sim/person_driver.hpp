@@ -5,6 +5,7 @@
 // their hands, and solves their inverse dynamics with what the box did to their hands for
 // the wrenches their shoes would measure (sensor_model.hpp) and their joint torques.
 #include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +13,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "ergolift/parse_number.hpp"
+#include "ergolift/input_error.hpp"
 #include "ergolift/sim/human_motion.hpp"
 #include "ergolift/sim/measures.hpp"
 #include "ergolift/sim/simulation.hpp"
@@ -42,6 +45,17 @@ template <class S>
 std::unique_ptr<HumanMotion> make_human_motion(const std::string& name, const std::vector<HumanPose>& path) {
   if (name == "lift") return std::make_unique<PathMotion>(PathMotion::lift(path));
   if (name == "updown") return std::make_unique<PathMotion>(PathMotion::up_and_down(path));
+  if (name.rfind("cycles:", 0) == 0) {
+    const std::string spec = name.substr(7);
+    const auto colon = spec.find(':');
+    double n = 0.0, seed = 1.0;
+    if (!ergolift::parse_finite_number(spec.substr(0, colon), n) || n < 1 || n > 1e5 || n != std::floor(n) ||
+        (colon != std::string::npos &&
+         (!ergolift::parse_finite_number(spec.substr(colon + 1), seed) || seed < 0 || seed > 4294967295.0 ||
+          seed != std::floor(seed))))
+      throw ergolift::InputError("--motion: '" + name + "': cycles:N[:SEED] takes a whole N from 1 to 100000 and a whole SEED");
+    return std::make_unique<PathMotion>(PathMotion::varied_cycles(path, static_cast<int>(n), static_cast<unsigned>(seed)));
+  }
   const std::vector<std::string> joints(S::Human::joint_names.begin(), S::Human::joint_names.end());
   return std::make_unique<RecordedMotion>(name, joints, path.front());
 }

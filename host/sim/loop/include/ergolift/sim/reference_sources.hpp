@@ -66,7 +66,7 @@ std::vector<Eigen::VectorXd> robot_reference_postures(const ClosedLoopSetup<S>& 
                                                       const std::vector<HumanPose>& path) {
   using Robot = typename S::Robot;
   const SimOptions& opt = setup.opt;
-  const bool built_in = opt.motion == "lift" || opt.motion == "updown";
+  const bool built_in = opt.motion == "lift" || opt.motion == "updown" || opt.motion.rfind("cycles:", 0) == 0;
   std::vector<Eigen::VectorXd> postures;
   if (!setup.planned.empty()) {
     for (const PlannedPosture& pp : setup.planned) postures.push_back(pp.robot.joints);

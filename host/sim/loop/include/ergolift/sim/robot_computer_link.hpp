@@ -15,6 +15,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -162,6 +163,14 @@ class RobotComputerLink {
   [[nodiscard]] rt::RobotComputer<S>* computer() noexcept { return computer_.get(); }
   [[nodiscard]] LossyTransport* lossy() noexcept { return lossy_.get(); }
   [[nodiscard]] SimulatedDrives& simulated_drives() noexcept { return drives_; }
+  // Fault injection over udp: before each cycle's message, `per_cycle` malformed datagrams
+  // from the simulator's own socket (the robot computer's configured peer) to its sensors
+  // port, in turn random bytes, a truncated sensor message, a report where a sensor message
+  // belongs and a sensor message of another layout. The robot computer must drop and count
+  // every one, and run as if they had not been sent.
+  void send_malformed(int per_cycle) noexcept { malformed_per_cycle_ = per_cycle; }
+  [[nodiscard]] std::uint64_t malformed_sent() const noexcept { return malformed_sent_; }
+  [[nodiscard]] bool over_udp() const noexcept { return link_ != nullptr; }
   void set_person_fresh(bool fresh) noexcept { context_.person_fresh = fresh; }
   void skip_cycles(int n) noexcept { skip_cycles_ = n; }
   void spike_encoder(int joint, double rad) noexcept {
@@ -237,6 +246,7 @@ class RobotComputerLink {
       return r.ready;
     }
     rt::pack([&](auto f) { rt::visit_sensors<S>(in, f); }, values_.data());
+    if (phase == rt::Phase::run) send_malformed_datagrams(now_ns);
     send_message(phase, now_ns, values_.data());
     const rt::MessageHeader h = await_report(o_.timeout_ms, false);
     report_->to_outputs();
@@ -263,6 +273,40 @@ class RobotComputerLink {
     if (link_->send(datagram_.data(), n) == platform::UdpSocket::Result::io_error)
       throw std::runtime_error("--sensors " + o_.sensors + ": send failed, errno " + std::to_string(link_->last_errno()));
     frames_to_computer_ = 0;  // the message accounts for them
+  }
+
+  void send_malformed_datagrams(std::int64_t now_ns) {
+    for (int i = 0; i < malformed_per_cycle_; ++i) {
+      rt::MessageHeader h;
+      h.cycle = cycle_;
+      h.now_ns = now_ns;
+      h.phase = rt::Phase::run;
+      std::size_t n = 0;
+      switch (malformed_sent_ % 4) {
+        case 0:  // random bytes
+          n = 1 + garbage_rng_() % 255;
+          for (std::size_t b = 0; b < n; ++b) garbage_[b] = static_cast<std::uint8_t>(garbage_rng_());
+          break;
+        case 1:  // a sensor message cut short
+          h.kind = rt::MessageKind::sensors;
+          h.n_values = static_cast<std::uint32_t>(rt::kSensorValues<S>);
+          n = rt::encode_message(h, values_.data(), garbage_.data()) / 2;
+          break;
+        case 2:  // a report, which only the robot computer sends
+          h.kind = rt::MessageKind::report;
+          h.n_values = 3;
+          n = rt::encode_message(h, values_.data(), garbage_.data());
+          break;
+        default:  // a sensor message of another layout
+          h.kind = rt::MessageKind::sensors;
+          h.n_values = 3;
+          n = rt::encode_message(h, values_.data(), garbage_.data());
+          break;
+      }
+      if (link_->send(garbage_.data(), n) == platform::UdpSocket::Result::io_error)
+        throw std::runtime_error("--sensors " + o_.sensors + ": send failed, errno " + std::to_string(link_->last_errno()));
+      ++malformed_sent_;
+    }
   }
 
   // The report of the current cycle (older ones, answers to repeated messages, are skipped);
@@ -327,6 +371,10 @@ class RobotComputerLink {
   // udp
   std::unique_ptr<platform::UdpTunnel> tunnel_;
   std::unique_ptr<platform::UdpSocket> link_;
+  int malformed_per_cycle_ = 0;
+  std::uint64_t malformed_sent_ = 0;
+  std::vector<std::uint8_t> garbage_ = std::vector<std::uint8_t>(rt::kMaxMessageBytes<S> + 256);
+  std::mt19937 garbage_rng_{7};
   platform::Transport* drive_side_ = nullptr;
   std::uint32_t frames_to_computer_ = 0;
   std::uint64_t cycle_ = 0;

@@ -233,6 +233,21 @@ struct SimReport {
   // The largest change of a joint's torque between two commands, in effort limits per second
   // (before the rate limit), and the ticks the rate limit changed a command.
   double torque_rate_max = 0.0;
+  // The long run (--motion cycles:N; long_run.hpp): at the end of each bottom hold, against
+  // the first: psi, the box's height [m], the robot's joints [rad], its first foot's place
+  // [m]; resident memory [MB]
+  // first, last, largest; the controller's compute per tick [ms] p50 and p99 over the first
+  // and the last tenth of the run.
+  bool long_run = false;
+  int long_run_cycles = 0;
+  double long_run_psi_at_bottom[2]{}, long_run_psi_drift = 0.0;
+  double long_run_box_height_at_bottom[2]{}, long_run_box_height_drift = 0.0;
+  double long_run_posture_drift = 0.0;
+  double long_run_foot_drift = 0.0;  // m, in the ground plane
+  double long_run_rss_mb[3]{};
+  double long_run_tick_ms_first[2]{}, long_run_tick_ms_last[2]{};
+  // Malformed datagrams the simulator sent the robot computer (--inject peer_garbage, udp).
+  std::uint64_t peer_malformed_sent = 0;
   std::uint64_t torque_rate_limited_ticks = 0;
 };
 
