@@ -26,8 +26,10 @@
 // (person_invalid_ticks), the tick not ok (qp_failure_ticks), a torque clamped to its limit
 // (clamp_ticks), an overrun (overrun_ticks), an encoder reading its velocity cannot explain
 // (encoder_ticks), the references away from the box the robot holds (references_ticks); an
-// output that is not finite at once; the person's hands carrying none of the box
-// (release_ticks).
+// output that is not finite at once. The person letting go, watched by the box tilting
+// beyond its tolerance (box_tilt_ticks) or their hands carrying none of the box
+// (release_ticks), engages hold_alone instead. controlled_lower is final: a drive lost in
+// it changes nothing the robot does, which is already lowering the box.
 #include <array>
 #include <cstdint>
 

@@ -13,9 +13,10 @@
 //           sample replaced by the last valid one: safety::PersonCheck); the controller
 //           ticks on them (activated on the first run cycle) as the supervisor's state asks
 //           (references held outside collaborate, the person's grasps released in
-//           hold_alone), and its torques go out, each clamped to its drive's effort limit
+//           hold_alone, the references lowered in controlled_lower), and its torques go out, each clamped to its drive's effort limit
 //           and its rate limit (safety::TorqueClamp; the clamped joints counted);
-//     then the supervisor steps on the cycle's facts (safety/supervisor.hpp); its
+//     then the supervisor steps on the cycle's facts (safety/supervisor.hpp; among them
+//     the references' distance from the box and the box's tilt, from the tick); its
 //     transitions are kept in a fixed log for the caller to report.
 // After configure(), cycle() allocates nothing, throws nothing and takes no lock.
 #include <memory>
