@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "ergolift/config/controller_config.hpp"
 #include "ergolift/input_error.hpp"
 #include "ergolift/safety/safety_parameters.hpp"
 #include "ergolift/scenario/parameters.hpp"
@@ -15,12 +16,6 @@ namespace ergolift::config {
 
 namespace detail {
 
-inline double safety_value(const scenario::ParameterSet& set, const std::string& where, const std::string& key) {
-  const auto it = set.find(key);
-  if (it == set.end() || it->second.size() != 1) throw InputError(where + key + ": expected 1 value");
-  return it->second[0];
-}
-
 inline std::string number_text(double v) {
   std::ostringstream o;
   o << v;
@@ -28,14 +23,14 @@ inline std::string number_text(double v) {
 }
 
 inline int safety_ticks(const scenario::ParameterSet& set, const std::string& where, const std::string& key) {
-  const double v = safety_value(set, where, key);
+  const double v = scalar(set, where, key);
   if (!(v >= 1.0 && v <= 1e6) || v != std::floor(v))
     throw InputError(where + key + ": expected a whole number of ticks from 1 to 1000000, got " + number_text(v));
   return static_cast<int>(v);
 }
 
 inline double positive(const scenario::ParameterSet& set, const std::string& where, const std::string& key) {
-  const double v = safety_value(set, where, key);
+  const double v = scalar(set, where, key);
   if (!(v > 0.0) || !std::isfinite(v)) throw InputError(where + key + ": must be positive, got " + number_text(v));
   return v;
 }
@@ -63,14 +58,14 @@ inline safety::SafetyParameters safety_parameters(const scenario::ParameterSet& 
   s.safe_hold_ticks = safety_ticks(set, where, "supervisor_safe_hold_ticks");
   s.fault_lower_ticks = safety_ticks(set, where, "supervisor_fault_lower_ticks");
   p.person.max_shoe_force = positive(set, where, "person_max_shoe_force");
-  p.person.release_load_fraction = detail::safety_value(set, where, "person_release_load_fraction");
+  p.person.release_load_fraction = scalar(set, where, "person_release_load_fraction");
   if (!(p.person.release_load_fraction < 1.0))
     throw InputError(where + "person_release_load_fraction: must be below 1 (negative: off), got " +
                      detail::number_text(p.person.release_load_fraction));
   p.reference_tolerance = positive(set, where, "reference_tolerance");
   p.box_tilt_tolerance = positive(set, where, "box_tilt_tolerance");
   p.encoder_tolerance = positive(set, where, "encoder_tolerance");
-  p.torque_rate_limit = detail::safety_value(set, where, "torque_rate_limit");
+  p.torque_rate_limit = scalar(set, where, "torque_rate_limit");
   if (!(p.torque_rate_limit >= 0.0) || !std::isfinite(p.torque_rate_limit))
     throw InputError(where + "torque_rate_limit: must be zero (no limit) or positive, got " +
                      detail::number_text(p.torque_rate_limit));
