@@ -146,8 +146,9 @@ TEST(SimAcceptance, UpAndDownMeetsThePaperFigures) { expect_paper_figures(run("u
 
 // The robot's own base estimate (an ideal IMU and the stance foot's kinematics) in the loop
 // instead of the world's base: both motions still meet the paper's figures, and the estimate
-// stays within 2 cm and 1 cm/s of the world's (measured: 4.1 mm over the lift, 12.4 mm over
-// the up-and-down motion, whose soft contacts let the anchored sole point creep).
+// stays within 5 mm and 1.5 cm/s of the world's (measured: 0.35 mm in both motions; 10.1 mm/s
+// in the first 40 ms, while the soles' elliptic soft contacts take up the robot's first
+// torques and the estimate's fixed stance sole moves, then below 3 mm/s).
 TEST(SimAcceptance, BothMotionsMeetThePaperFiguresOnTheRobotsOwnBaseEstimate) {
   for (const char* motion : {"lift", "updown"}) {
     const SimReport truth = run(motion);
@@ -155,8 +156,8 @@ TEST(SimAcceptance, BothMotionsMeetThePaperFiguresOnTheRobotsOwnBaseEstimate) {
     expect_paper_figures(r);
     EXPECT_EQ(r.base, "estimate");
     EXPECT_GT(r.base_position_error_max, 0.0) << motion;  // the estimate is the robot's own
-    EXPECT_LT(r.base_position_error_max, 0.02) << motion;
-    EXPECT_LT(r.base_velocity_error_max, 0.01) << motion;
+    EXPECT_LT(r.base_position_error_max, 0.005) << motion;
+    EXPECT_LT(r.base_velocity_error_max, 0.015) << motion;
     expect_same_measures(r, truth, 0.01, 0.05, 3.5);
   }
 }
@@ -164,10 +165,9 @@ TEST(SimAcceptance, BothMotionsMeetThePaperFiguresOnTheRobotsOwnBaseEstimate) {
 // And on the robot's estimates of both its base and the box (the box from the positions of
 // the four hands that hold it, half the weight the robot's): both motions meet the paper's
 // figures, the box's estimate within 1 cm and 0.05 rad of the world's (measured: 2.7 mm and
-// 0.020 rad over the lift, the person's soft grips letting the hands' points move on the
-// handles; 5.9 mm and 0.021 rad over the up-and-down motion, where the base estimate's 11.6
-// mm creep moves the robot's hand points), and the box tracking error stays that of the
-// truth's within 1 cm.
+// 0.019 rad over the lift, the person's soft grips letting the hands' points move on the
+// handles; 2.7 mm and 0.022 rad over the up-and-down motion), and the box tracking error
+// stays that of the truth's within 1 cm.
 TEST(SimAcceptance, BothMotionsMeetThePaperFiguresOnTheRobotsOwnBaseAndBoxEstimates) {
   for (const char* motion : {"lift", "updown"}) {
     const SimReport truth = run(motion);

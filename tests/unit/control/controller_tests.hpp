@@ -345,12 +345,13 @@ TYPED_TEST_P(ControllerTest, PsiFollowsThePersonsHandsUpAndDown) {
   EXPECT_LT((out.s_des - expected).norm(), 1e-12);
 }
 
-// An infeasible QP is reported: the previous torques are held for the configured number of
-// ticks, then the torques are zero. Here the robot's base is said to slide sideways at
-// 100 m/s: stopping it needs more friction than the feet can give.
+// An infeasible QP is reported: without the simpler problem, the previous torques are held
+// for the configured number of ticks, then the torques are zero. Here the robot's base is
+// said to slide sideways at 100 m/s: stopping it needs more friction than the feet can give.
 TYPED_TEST_P(ControllerTest, FailedQpHoldsTheLastTorquesForBoundedTicks) {
   auto params = this->scene_.parameters;
   params.qp_failure_hold_ticks = 3;
+  params.relaxed_task_weight = 0.0;
   typename TestFixture::Controller controller;
   ASSERT_EQ(controller.configure(params), control::ControllerStatus::ok);
   ASSERT_EQ(controller.activate(this->scene_.inputs), control::ControllerStatus::ok);
@@ -377,6 +378,46 @@ TYPED_TEST_P(ControllerTest, FailedQpHoldsTheLastTorquesForBoundedTicks) {
   EXPECT_EQ(out.failed_ticks, 0);
 }
 
+// With the simpler problem (the default), the same infeasible tick still has torques: the
+// wrenches inside every cone, and the best of the relaxed objective (the cost plus the
+// weighted task residual) among the wrenches the cones allow: no worse than the last
+// feasible tick's wrenches, which are inside the same cones (they depend on the poses only).
+TYPED_TEST_P(ControllerTest, FailedQpFallsBackToTheTasksAsCostsInsideTheCones) {
+  const auto& params = this->scene_.parameters;
+  ASSERT_GT(params.relaxed_task_weight, 0.0);
+  typename TestFixture::Controller controller;
+  ASSERT_EQ(controller.configure(params), control::ControllerStatus::ok);
+  ASSERT_EQ(controller.activate(this->scene_.inputs), control::ControllerStatus::ok);
+  typename TestFixture::Controller::Outputs out;
+  ASSERT_EQ(controller.tick(this->scene_.inputs, out), control::TickStatus::ok);
+  const auto f_ok = out.wrenches;
+  auto in = this->scene_.inputs;
+  in.nu_robot(1) = 100.0;
+  ASSERT_EQ(controller.tick(in, out), control::TickStatus::qp_relaxed);
+  EXPECT_NE(out.qp_status, qp::QpStatus::optimal);
+  EXPECT_EQ(out.failed_ticks, 0);
+  EXPECT_TRUE(out.tau_robot.allFinite());
+  const auto& p = controller.problem();
+  const auto f = out.wrenches;
+  const Eigen::VectorXd Af = p.A * f;
+  for (int r = 0; r < Af.size(); ++r) {
+    EXPECT_LE(Af(r), p.u(r) + 1e-6) << "cone row " << r;
+    EXPECT_GE(Af(r), p.l(r) - 1e-6) << "cone row " << r;
+  }
+  for (int j = 0; j < f.size(); ++j) {
+    EXPECT_LE(f(j), p.ux(j) + 1e-6);
+    EXPECT_GE(f(j), p.lx(j) - 1e-6);
+  }
+  auto relaxed_objective = [&](const Eigen::VectorXd& x) {
+    return p.objective(x) + 0.5 * params.relaxed_task_weight * (p.A_eq * x - p.b_eq).squaredNorm();
+  };
+  EXPECT_LE(relaxed_objective(f), relaxed_objective(f_ok) * (1.0 + 1e-9));
+  // The robot's torques realise the relaxed wrenches: τ = T f + t.
+  const auto& T = controller.robot_torque_map();
+  EXPECT_LT((out.tau_robot - (T.T * f + T.t)).norm(), 1e-9 * (1.0 + out.tau_robot.norm()));
+  EXPECT_EQ(controller.tick(this->scene_.inputs, out), control::TickStatus::ok);
+}
+
 // The bench's scene finds the arm joints on the kinematic tree; they are the ones the tests name.
 TYPED_TEST_P(ControllerTest, FindsTheArmJointsOnTheTree) {
   using S = typename TypeParam::S;
@@ -392,6 +433,7 @@ TYPED_TEST_P(ControllerTest, FindsTheArmJointsOnTheTree) {
 
 REGISTER_TYPED_TEST_SUITE_P(ControllerTest, FindsTheArmJointsOnTheTree,
                             FailedQpHoldsTheLastTorquesForBoundedTicks,
+                            FailedQpFallsBackToTheTasksAsCostsInsideTheCones,
                             HoldingStillBalancesEveryAgentInsideTheCones,
                             TorqueMinimisationBeatsFeasibleAlternatives,
                             TheTorquesGiveEveryContactItsConstrainedAcceleration,

@@ -86,4 +86,45 @@ TEST(SafetyParameters, BadValuesGiveOneLineNamingTheFileTheKeyAndTheValue) {
   }
 }
 
+// The controller's ladder (its simpler problem and its hold) from the same file.
+TEST(SafetyParameters, TheControllersLadderComesFromTheFileAndBadValuesAreOneLine) {
+  const fs::path dir = fs::temp_directory_path() / ("ergolift_ladder_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto controller = [&](const std::string& name, const std::string& text) {
+    const fs::path p = dir / name;
+    std::ofstream(p) << text;
+    const auto set = ergolift::scenario::read_parameters_file(p.string(), ergolift::config::generated_parameters<Paper>());
+    return ergolift::config::controller_parameters<Paper>(set, p.string(), p.string() + ": ");
+  };
+  const auto defaults = controller("defaults.yaml", "{}\n");
+  EXPECT_EQ(defaults.relaxed_task_weight, 1e4);
+  EXPECT_EQ(defaults.qp_failure_hold_ticks, 10);
+  const auto set = controller("set.yaml", "relaxed_task_weight: 0\nqp_failure_hold_ticks: 3\n");
+  EXPECT_EQ(set.relaxed_task_weight, 0.0);
+  EXPECT_EQ(set.qp_failure_hold_ticks, 3);
+  const struct {
+    const char* text;
+    const char* expected;
+  } cases[] = {
+      {"relaxed_task_weight: -1\n", "relaxed_task_weight: must be non-negative"},
+      {"relaxed_task_weight: inf\n", "relaxed_task_weight"},
+      {"qp_failure_hold_ticks: 2.5\n", "qp_failure_hold_ticks: must be a whole number of ticks"},
+      {"qp_failure_hold_ticks: -1\n", "qp_failure_hold_ticks: must be a whole number of ticks"},
+  };
+  int i = 0;
+  for (const auto& c : cases) {
+    const std::string name = "ladder" + std::to_string(i++) + ".yaml";
+    std::string e;
+    try {
+      controller(name, c.text);
+    } catch (const ergolift::InputError& x) {
+      e = x.what();
+    }
+    EXPECT_NE(e.find(c.expected), std::string::npos) << c.text << " gave: " << e;
+    EXPECT_NE(e.find(name), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace

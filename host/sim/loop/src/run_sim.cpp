@@ -45,7 +45,8 @@ constexpr const char* kUsage =
     "                    [--robot-heights LOW,HIGH] [--robot-reach whole-body|arms]\n"
     "                    [--robot-stand-height H] [--robot-trunk-weights SQUAT,PATH]\n"
     "                    [--human-heights LOW,HIGH]\n"
-    "                    [--robot-elbow-margin RAD] [--reference-postures N]\n"
+    "                    [--robot-elbow-margin RAD] [--robot-joint-margin RAD]\n"
+    "                    [--reference-postures N]\n"
     "                    [--advancement-gain K] [--human-weld-timeconst S] [--rotating-grips]\n"
     "                    [--drives none|memory|udp:LOCAL:PEER [--sensors udp:LOCAL:PEER]\n"
     "                     [--realtime [--human none|state|suit] [--human-rate HZ]]]\n"
@@ -134,6 +135,9 @@ bool read_scene_option(Arguments& args, SimOptions& opt) {
   } else if (a == "--robot-elbow-margin") {
     opt.robot_elbow_margin = args.number(args.value());
     if (opt.robot_elbow_margin < 0) throw ergolift::InputError("--robot-elbow-margin: must not be negative");
+  } else if (a == "--robot-joint-margin") {
+    opt.robot_joint_margin = args.number(args.value());
+    if (opt.robot_joint_margin < 0) throw ergolift::InputError("--robot-joint-margin: must not be negative");
   } else if (a == "--reference-postures") {
     const double n = args.number(args.value());
     if (!(n >= 2 && n <= 32 && n == std::floor(n)))
@@ -303,6 +307,7 @@ std::string report_json(const SimReport& r) {
     << ", \"carrying_alone\": " << num(r.human_torque_rms_alone)
     << ", \"reduction_percent\": " << num(r.human_torque_reduction) << "},\n"
     << "  \"qp_failed_ticks\": " << r.qp_failed_ticks << ",\n"
+    << "  \"qp_relaxed_ticks\": " << r.qp_relaxed_ticks << ",\n"
     << "  \"tick_compute_ms\": {\"p50\": " << num(r.tick_ms_p50) << ", \"p99\": " << num(r.tick_ms_p99)
     << ", \"max\": " << num(r.tick_ms_max) << "},\n"
     << "  \"scene\": {\"robot_hand_height\": [" << num(r.robot_hand_height[0]) << ", "
@@ -416,8 +421,10 @@ std::string report_summary(const SimReport& r) {
   add("  person's joint torque RMS %.1f N m with the robot, %.1f N m alone: %.1f %% %s\n",
       r.human_torque_rms, r.human_torque_rms_alone, std::abs(r.human_torque_reduction),
       r.human_torque_reduction >= 0.0 ? "less" : "MORE");
-  add("  controller compute per tick p50 %.3f ms, p99 %.3f ms; %d failed QP ticks\n", r.tick_ms_p50,
+  add("  controller compute per tick p50 %.3f ms, p99 %.3f ms; %d failed QP ticks", r.tick_ms_p50,
       r.tick_ms_p99, r.qp_failed_ticks);
+  if (r.qp_relaxed_ticks > 0) add(", %d on the simpler problem (the tasks as costs)", r.qp_relaxed_ticks);
+  add("\n");
   if (r.realtime)
     add("  on wall-clock time: %llu periods, %llu overruns (%llu deadlines missed), wake-up p99 %.0f us, max %.0f us; "
         "%llu periods without a report from the robot computer; %llu person samples published\n",

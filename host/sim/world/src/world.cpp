@@ -232,6 +232,8 @@ World::World(const scenario::Scenario& scenario, const std::vector<codegen::Mode
   xml.insert(end, motors + welds);
   xml_ = xml;
   m_ = load_mjcf(xml_);
+  m_->opt.cone = opt.elliptic_cones ? mjCONE_ELLIPTIC : mjCONE_PYRAMIDAL;
+  m_->opt.impratio = opt.impratio;
   d_.reset(mj_makeData(m_.get()));
   robot_ = index_agent(m_.get(), lr);
   object_ = index_agent(m_.get(), lo);

@@ -115,6 +115,11 @@ inline constexpr std::array<double, 1> supervisor_fault_lower_ticks{200};
 // s; proportionally less from lower. A minimum-jerk profile: its peak speed is 1.875 times
 // the mean.
 inline constexpr std::array<double, 1> lowering_time{4};
+// The controller's ladder when its QP fails: first the simpler problem (the same cones, the
+// tasks' equalities in the cost with this weight against the torque terms'; 0: off), then
+// the last torques for qp_failure_hold_ticks, then zero.
+inline constexpr std::array<double, 1> relaxed_task_weight{1e4};
+inline constexpr std::array<double, 1> qp_failure_hold_ticks{10};
 // Ticks in safe_hold with every fact clear before holding again.
 inline constexpr std::array<double, 1> supervisor_recover_ticks{200};
 // Largest shoe normal force of a valid sample of the person, N (a few body weights).
@@ -154,7 +159,7 @@ constexpr Parameter parameter(std::string_view name, const std::array<double, N>
   return {name, values.data(), static_cast<int>(N), any_size};
 }
 
-inline constexpr std::array<Parameter, 41> parameters{{
+inline constexpr std::array<Parameter, 43> parameters{{
     parameter("control_period", control_period),
     parameter("robot_momentum_gain", robot_momentum_gain),
     parameter("object_pose_kp", object_pose_kp),
@@ -190,6 +195,8 @@ inline constexpr std::array<Parameter, 41> parameters{{
     parameter("supervisor_safe_hold_ticks", supervisor_safe_hold_ticks),
     parameter("supervisor_fault_lower_ticks", supervisor_fault_lower_ticks),
     parameter("lowering_time", lowering_time),
+    parameter("relaxed_task_weight", relaxed_task_weight),
+    parameter("qp_failure_hold_ticks", qp_failure_hold_ticks),
     parameter("person_max_shoe_force", person_max_shoe_force),
     parameter("person_release_load_fraction", person_release_load_fraction),
     parameter("reference_tolerance", reference_tolerance),

@@ -106,6 +106,15 @@ control::ControllerParameters<S> controller_parameters(const scenario::Parameter
   p.lowering_time = scalar(set, where, "lowering_time");
   if (!(p.lowering_time > 0.0) || !std::isfinite(p.lowering_time))
     throw InputError(where + "lowering_time: must be positive (" + std::to_string(p.lowering_time) + ")");
+  p.relaxed_task_weight = scalar(set, where, "relaxed_task_weight");
+  if (!(p.relaxed_task_weight >= 0.0) || !std::isfinite(p.relaxed_task_weight))
+    throw InputError(where + "relaxed_task_weight: must be non-negative (" +
+                     std::to_string(p.relaxed_task_weight) + ")");
+  const double hold = scalar(set, where, "qp_failure_hold_ticks");
+  if (!(hold >= 0.0 && hold <= 1e6 && hold == std::floor(hold)))
+    throw InputError(where + "qp_failure_hold_ticks: must be a whole number of ticks from 0 to 1000000 (" +
+                     std::to_string(hold) + ")");
+  p.qp_failure_hold_ticks = static_cast<int>(hold);
   pair_hands(p, source);
   return p;
 }

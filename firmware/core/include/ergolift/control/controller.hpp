@@ -122,7 +122,8 @@ class CollaborativeController {
               p.robot_posture_momentum_gain >= 0.0 &&
               p.torque_weight_robot >= 0.0 && p.torque_weight_human >= 0.0 &&
               p.human_foot_wrench_weight >= 0.0 && p.wrench_regularization > 0.0 &&
-              p.pinv_damping > 0.0 && p.qp_failure_hold_ticks >= 0 && p.released_grasp_weight >= 0.0;
+              p.pinv_damping > 0.0 && p.qp_failure_hold_ticks >= 0 && p.released_grasp_weight >= 0.0 &&
+              p.relaxed_task_weight >= 0.0;
     for (const auto& c : p.cones)
       ok = ok && c.friction > 0.0 && c.torsional_friction >= 0.0 && c.min_normal_force >= 0.0 &&
            c.x_min < c.x_max && c.y_min < c.y_max;
@@ -259,7 +260,11 @@ class CollaborativeController {
 
   typename Solver::ProblemType problem_;
   typename Solver::ResultType result_;
+  typename Solver::ProblemType relaxed_;  // the simpler problem of a failed tick
   Solver solver_;
+
+  bool solve_relaxed() noexcept;
+  void torques_from(const typename Solver::ResultType& r, Outputs& out) noexcept;
 };
 
 // The member functions are defined outside the class so that they are not implicitly
@@ -288,6 +293,8 @@ ControllerStatus CollaborativeController<S>::configure(const Parameters& p, Cloc
   problem_.l.setConstant(-std::numeric_limits<double>::infinity());
   problem_.lx.setConstant(-std::numeric_limits<double>::infinity());
   problem_.ux.setConstant(std::numeric_limits<double>::infinity());
+  relaxed_.A_eq.setZero();
+  relaxed_.b_eq.setZero();
   // A point grasp transmits no moment: its moment variables are held at zero.
   for (int i = 0; i < nc; ++i)
     if (p.point_grasp[i])
@@ -349,13 +356,13 @@ TickStatus CollaborativeController<S>::tick(const Inputs& in, Outputs& out) noex
   if (status == qp::QpStatus::optimal) {
     warm_ = true;
     failed_ticks_ = 0;
-    out.wrenches = result_.x;
-    out.tau_robot.noalias() = torque_robot_.T * result_.x;
-    out.tau_robot += torque_robot_.t;
-    out.tau_human.noalias() = torque_human_.T * result_.x;
-    out.tau_human += torque_human_.t;
-    last_tau_ = out.tau_robot;
+    torques_from(result_, out);
     out.status = TickStatus::ok;
+  } else if (p_.relaxed_task_weight > 0.0 && solve_relaxed()) {
+    warm_ = false;
+    failed_ticks_ = 0;
+    torques_from(result_, out);
+    out.status = TickStatus::qp_relaxed;
   } else {
     warm_ = false;
     ++failed_ticks_;
@@ -373,6 +380,34 @@ TickStatus CollaborativeController<S>::tick(const Inputs& in, Outputs& out) noex
   out.timings.qp_ns = t3 - t2;
   out.timings.total_ns = now() - t0;
   return out.status;
+}
+
+// The simpler problem: min ½fᵀHf + gᵀf + ½w‖A_eq f − b_eq‖² within the same cones and
+// bounds. Its feasible set is the cones' (each non-empty), so only a numerical failure of the
+// solver makes it fail.
+template <class S>
+bool CollaborativeController<S>::solve_relaxed() noexcept {
+  const double w = p_.relaxed_task_weight;
+  relaxed_.H = problem_.H;
+  relaxed_.H.noalias() += w * problem_.A_eq.transpose() * problem_.A_eq;
+  relaxed_.g = problem_.g;
+  relaxed_.g.noalias() -= w * problem_.A_eq.transpose() * problem_.b_eq;
+  relaxed_.A = problem_.A;
+  relaxed_.l = problem_.l;
+  relaxed_.u = problem_.u;
+  relaxed_.lx = problem_.lx;
+  relaxed_.ux = problem_.ux;
+  return solver_.solve(relaxed_, result_) == qp::QpStatus::optimal;
+}
+
+template <class S>
+void CollaborativeController<S>::torques_from(const typename Solver::ResultType& r, Outputs& out) noexcept {
+  out.wrenches = r.x;
+  out.tau_robot.noalias() = torque_robot_.T * r.x;
+  out.tau_robot += torque_robot_.t;
+  out.tau_human.noalias() = torque_human_.T * r.x;
+  out.tau_human += torque_human_.t;
+  last_tau_ = out.tau_robot;
 }
 
 template <class S>

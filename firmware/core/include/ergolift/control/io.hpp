@@ -17,6 +17,8 @@ enum class TickStatus : std::uint8_t {
   qp_failed = 2,          // the QP failed for longer than the hold: torques are zero
   invalid_input = 3,      // NaN/Inf in the inputs or a mass matrix that is not definite
   not_active = 4,         // tick() called before activate() or after deactivate()
+  qp_relaxed = 5,         // the QP failed; the torques solve it with the tasks as costs
+                          // (the contacts' cones kept): a best effort, not the controller
 };
 
 enum class ControllerStatus : std::uint8_t {

@@ -89,9 +89,14 @@ struct ControllerParameters {
   // Robot hand (contact index) that follows which human hand (contact index).
   std::array<std::array<int, 2>, 2> hand_pairs{{{-1, -1}, {-1, -1}}};
 
-  // The first rung of the supervisor's ladder (safety/supervisor.hpp): ticks to hold the
-  // last torques when the QP fails, before zero.
-  int qp_failure_hold_ticks = 10;
+  // The supervisor's ladder (safety/supervisor.hpp) inside the tick. When the QP fails,
+  // first the simpler problem: the same cones (every wrench physically possible) and the
+  // tasks' equalities moved into the cost with this weight against the torque terms'
+  // (0: off), so that the tick still has torques that keep the contacts, balancing as well
+  // as the feet allow. When that fails too: the last torques for qp_failure_hold_ticks,
+  // then zero.
+  double relaxed_task_weight = scenario::defaults::relaxed_task_weight[0];
+  int qp_failure_hold_ticks = static_cast<int>(scenario::defaults::qp_failure_hold_ticks[0]);
   // With the person's grasps released (the supervisor's hold_alone): the weight that drives
   // their wrenches to zero in the cost, against the torque terms' (1e3 left 13 N on the
   // person's hands).

@@ -101,8 +101,11 @@ class ClosedLoopMeasures {
                      std::to_string(t) + " s";
       return false;
     }
-    if (status != control::TickStatus::ok) ++rep_.qp_failed_ticks;
-    failed_run_ = status == control::TickStatus::ok ? 0 : failed_run_ + 1;
+    // A relaxed tick (the simpler problem's torques) is counted, not a failure of the run.
+    const bool relaxed = status == control::TickStatus::qp_relaxed;
+    if (relaxed) ++rep_.qp_relaxed_ticks;
+    else if (status != control::TickStatus::ok) ++rep_.qp_failed_ticks;
+    failed_run_ = status == control::TickStatus::ok || relaxed ? 0 : failed_run_ + 1;
     return true;
   }
 

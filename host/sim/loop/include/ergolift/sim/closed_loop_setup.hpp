@@ -120,18 +120,21 @@ struct ClosedLoopSetup {
                       (low.inputs.q_object.p_IB.x() - low.inputs.q_robot.p_IB.x());
   }
 
-  // The robot's elbows stay `robot_elbow_margin` inside their limits, as in its scenes.
+  // The robot's joints stay `robot_joint_margin` inside their limits, its elbows
+  // `robot_elbow_margin` as in its scenes (a range narrower than twice the margin keeps
+  // its middle).
   void make_robot_posture_options() {
     PostureOptions robot_body;
-    for (int j = 0; j < Robot::n_joints; ++j) {
-      robot_body.lower.push_back(Robot::joint_limits[j].lower);
-      robot_body.upper.push_back(Robot::joint_limits[j].upper);
-    }
+    std::vector<double> margin(Robot::n_joints, opt.robot_joint_margin);
     for (const auto& name : robot_arms.elbow) {
       const int j = rbd::joint_index<Robot>(name);
-      if (j < 0) continue;
-      robot_body.lower[j] += opt.robot_elbow_margin;
-      robot_body.upper[j] -= opt.robot_elbow_margin;
+      if (j >= 0) margin[j] = std::max(margin[j], opt.robot_elbow_margin);
+    }
+    for (int j = 0; j < Robot::n_joints; ++j) {
+      const double lo = Robot::joint_limits[j].lower, hi = Robot::joint_limits[j].upper;
+      const double m = std::min(margin[j], 0.5 * (hi - lo));
+      robot_body.lower.push_back(lo + m);
+      robot_body.upper.push_back(hi - m);
     }
     robot_squat = robot_path = robot_body;
     robot_squat.trunk_weight = opt.robot_squat_trunk_weight;

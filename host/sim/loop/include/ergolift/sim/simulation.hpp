@@ -77,6 +77,11 @@ struct SimOptions {
   // almost no inertia and no stiffness, and the up-and-down motion tipped the robot with
   // 0.3 and 0.5 rad (lift and up-and-down both within every measure with 0.6 and 0.7).
   double robot_elbow_margin = 0.6;
+  // Every robot joint of the reference postures stays this far (rad) inside its limits: the
+  // postural task tracks with errors of a few hundredths, and the simulation has no hard
+  // stops. iCub 3's deepest squat put r_hip_pitch's reference on its limit and the joint
+  // 0.016 rad past it.
+  double robot_joint_margin = 0.03;
   // The robot's reference postures: `reference_postures` of them on the box's path along the
   // person's motion (robot_references.hpp), or the low and high robot scenes.
   bool references_on_the_box_path = true;
@@ -198,6 +203,7 @@ struct SimReport {
   double human_torque_rms_alone = 0.0;  // N m, carrying the whole box
   double human_torque_reduction = 0.0;  // %
   int qp_failed_ticks = 0;
+  int qp_relaxed_ticks = 0;  // ticks on the simpler problem's torques (the QP infeasible)
   double tick_ms_p50 = 0.0, tick_ms_p99 = 0.0, tick_ms_max = 0.0;  // controller compute
   double wall_time = 0.0;           // s
   std::vector<std::string> contact_names;

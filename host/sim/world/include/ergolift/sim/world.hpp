@@ -9,7 +9,8 @@
 //     is the scenario's sole rectangle in the contact frame (thickness foot_thickness above
 //     it). Feet collide with the ground only. Friction (condim 4): sliding = the contact's
 //     friction, torsional = its torsional_friction; the plane's friction is set below every
-//     foot's so that MuJoCo's max rule picks the foot's. solref/solimp: WorldOptions;
+//     foot's so that MuJoCo's max rule picks the foot's. solref/solimp, the cones'
+//     shape and impratio: WorldOptions;
 //   - the box: a free body without geoms (it is held only through the grasps);
 //   - each robot grasp: a soft weld (<equality><weld>) between the hand's MuJoCo body and
 //     the box, anchored at the handle frame, holding the hand–box relative pose of the
@@ -59,6 +60,12 @@ struct WorldOptions {
   std::array<double, 5> weld_solimp{0.9, 0.95, 0.001, 0.5, 2.0};
   double point_hold_torquescale = 0.0;  // rotational weight of a point hold's weld
   double initial_penetration = 1e-6;    // m, the robot's soles below the ground at the start
+  // Friction. MuJoCo's soft contacts let a sole under a tangential load creep; with its
+  // default pyramidal cones the robot's feet crept about 7 mm per squat of the long run and
+  // after 126 s of cycles its arms had opened until it fell. Elliptic cones with friction
+  // rows `impratio` times stiffer than the normal's: 0.6 mm over six cycles (34 mm before).
+  bool elliptic_cones = true;
+  double impratio = 10.0;
 };
 
 // The state the world starts from (the robot at rest, the box, the person's hand poses).
