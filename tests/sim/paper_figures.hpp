@@ -28,6 +28,10 @@ inline void expect_paper_figures(const sim::SimReport& r, double compression_tol
   EXPECT_LT(r.joint_limit_excess_max, 0.01)
       << r.joint_limit_excess_joint << " at t = " << r.joint_limit_excess_time << " s";
   EXPECT_EQ(r.qp_failed_ticks, 0);
+  EXPECT_EQ(r.qp_relaxed_ticks, 0);
+  // The references never ask a joint beyond reference_speed_fraction (0.5) of its speed limit.
+  EXPECT_GT(r.reference_speed_ratio_max, 0.0);
+  EXPECT_LE(r.reference_speed_ratio_max, 0.5 * (1.0 + 1e-6));
   // Following: ψ runs through every reference posture, and the robot's reference hands rise
   // with the person's, within a centimetre and a tenth of a second.
   EXPECT_GE(r.psi_min, 0.0);

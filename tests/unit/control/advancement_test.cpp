@@ -94,6 +94,34 @@ TEST(TrajectoryAdvancement, StepIsClamped) {
   EXPECT_DOUBLE_EQ(a.psi_dot(), 500.0);
 }
 
+// With the joints' speed limits, psi follows a hand that outruns them only as fast as the
+// slowest joint of each segment allows: no reference joint speed beyond its limit, psi
+// still at the top in the end, and a segment that moves a joint ten times less followed
+// ten times faster.
+TEST(TrajectoryAdvancement, TheReferencesKeepEveryJointWithinItsSpeedLimit) {
+  Advancement a = three_postures(3000.0, 0.5);
+  const Joints v_max(0.5, 2.0, 1.0);
+  ASSERT_TRUE(a.limit_joint_speeds(v_max));
+  EXPECT_FALSE(a.limit_joint_speeds(Joints(0.5, 0.0, 1.0)));
+  EXPECT_DOUBLE_EQ(a.rate_max(0), 0.5);  // joint 0: 1 rad on segment 0
+  EXPECT_DOUBLE_EQ(a.rate_max(1), 1.0);  // joint 0 (0.5 rad at 0.5/s) and 1 (1 rad at 2/s)
+  const Eigen::Matrix3d J_s = Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d top = a.desired(2.0);
+  const double dt = 0.001;
+  double worst = 0.0;
+  for (int k = 0; k < 6000; ++k) {
+    // The hand jumps to the top at once: unlimited, psi would be there in one tick.
+    const Eigen::Vector3d p = J_s * a.desired(a.psi());
+    a.step(J_s * a.delta(a.psi()), p, top, Eigen::Vector3d::Zero(), dt);
+    const Joints rate = a.desired_rate();
+    for (int j = 0; j < 3; ++j) worst = std::max(worst, std::abs(rate(j)) / v_max(j));
+    if (k == 999) EXPECT_NEAR(a.psi(), 0.5, 1e-9);  // 1 s at 0.5/s on segment 0
+  }
+  EXPECT_LE(worst, 1.0 + 1e-9);
+  EXPECT_GT(worst, 0.99);  // and it does use the limit
+  EXPECT_DOUBLE_EQ(a.psi(), 2.0);  // 2 s on segment 0, 1 s on segment 1
+}
+
 // The paper's K_track = 3000 at 1 kHz: an explicit Euler step would multiply the error by
 // 1 - K dt = -2 every tick. The step decays it by exp(-K dt) instead: psi approaches a still
 // target from below, never overshoots, and is there to 1e-9 within ten ticks.

@@ -99,6 +99,7 @@ TEST(SafetyParameters, TheControllersLadderComesFromTheFileAndBadValuesAreOneLin
   const auto defaults = controller("defaults.yaml", "{}\n");
   EXPECT_EQ(defaults.relaxed_task_weight, 1e4);
   EXPECT_EQ(defaults.qp_failure_hold_ticks, 10);
+  EXPECT_EQ(defaults.reference_speed_fraction, 0.5);
   const auto set = controller("set.yaml", "relaxed_task_weight: 0\nqp_failure_hold_ticks: 3\n");
   EXPECT_EQ(set.relaxed_task_weight, 0.0);
   EXPECT_EQ(set.qp_failure_hold_ticks, 3);
@@ -109,6 +110,8 @@ TEST(SafetyParameters, TheControllersLadderComesFromTheFileAndBadValuesAreOneLin
       {"relaxed_task_weight: -1\n", "relaxed_task_weight: must be non-negative"},
       {"relaxed_task_weight: inf\n", "relaxed_task_weight"},
       {"qp_failure_hold_ticks: 2.5\n", "qp_failure_hold_ticks: must be a whole number of ticks"},
+      {"reference_speed_fraction: 0\n", "reference_speed_fraction: must be above 0 and at most 1"},
+      {"reference_speed_fraction: 1.5\n", "reference_speed_fraction: must be above 0 and at most 1"},
       {"qp_failure_hold_ticks: -1\n", "qp_failure_hold_ticks: must be a whole number of ticks"},
   };
   int i = 0;

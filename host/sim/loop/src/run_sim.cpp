@@ -296,6 +296,7 @@ std::string report_json(const SimReport& r) {
     << "  \"planned_grasp_compression_min\": " << num(r.planned_compression_min) << ",\n"
     << "  \"robot_cop_margin_min\": " << num(r.cop_margin_min) << ",\n"
     << "  \"robot_torque_ratio_max\": " << num(r.torque_ratio_max) << ",\n"
+    << "  \"reference_speed_ratio_max\": " << num(r.reference_speed_ratio_max) << ",\n"
     << "  \"torque_limit_exceeded\": " << (r.torque_limit_exceeded ? "true" : "false") << ",\n"
     << "  \"robot_joint_limit_excess_max\": " << num(r.joint_limit_excess_max) << ",\n"
     << "  \"robot_joint_limit_excess_joint\": " << quoted(r.joint_limit_excess_joint) << ",\n"
@@ -381,8 +382,8 @@ std::string report_summary(const SimReport& r) {
     add("  robot centre of pressure at least %.1f mm inside the feet\n", 1e3 * r.cop_margin_min);
   else
     add("  robot centre of pressure: a foot lost the ground\n");
-  add("  robot torques up to %.2f of the drives' limits%s\n", r.torque_ratio_max,
-      r.torque_limit_exceeded ? " (EXCEEDED)" : "");
+  add("  robot torques up to %.2f of the drives' limits%s; reference joint speeds up to %.2f of theirs\n",
+      r.torque_ratio_max, r.torque_limit_exceeded ? " (EXCEEDED)" : "", r.reference_speed_ratio_max);
   if (r.torque_clamped_ticks > 0)
     add("  robot torques clamped to the drives' limits in %llu ticks\n",
         static_cast<unsigned long long>(r.torque_clamped_ticks));

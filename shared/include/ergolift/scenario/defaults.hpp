@@ -119,6 +119,9 @@ inline constexpr std::array<double, 1> lowering_time{4};
 // tasks' equalities in the cost with this weight against the torque terms'; 0: off), then
 // the last torques for qp_failure_hold_ticks, then zero.
 inline constexpr std::array<double, 1> relaxed_task_weight{1e4};
+// The references move no robot joint faster than this fraction of its speed limit (the
+// URDF's velocity): the tracking feedback keeps the rest.
+inline constexpr std::array<double, 1> reference_speed_fraction{0.5};
 inline constexpr std::array<double, 1> qp_failure_hold_ticks{10};
 // Ticks in safe_hold with every fact clear before holding again.
 inline constexpr std::array<double, 1> supervisor_recover_ticks{200};
@@ -159,7 +162,7 @@ constexpr Parameter parameter(std::string_view name, const std::array<double, N>
   return {name, values.data(), static_cast<int>(N), any_size};
 }
 
-inline constexpr std::array<Parameter, 43> parameters{{
+inline constexpr std::array<Parameter, 44> parameters{{
     parameter("control_period", control_period),
     parameter("robot_momentum_gain", robot_momentum_gain),
     parameter("object_pose_kp", object_pose_kp),
@@ -196,6 +199,7 @@ inline constexpr std::array<Parameter, 43> parameters{{
     parameter("supervisor_fault_lower_ticks", supervisor_fault_lower_ticks),
     parameter("lowering_time", lowering_time),
     parameter("relaxed_task_weight", relaxed_task_weight),
+    parameter("reference_speed_fraction", reference_speed_fraction),
     parameter("qp_failure_hold_ticks", qp_failure_hold_ticks),
     parameter("person_max_shoe_force", person_max_shoe_force),
     parameter("person_release_load_fraction", person_release_load_fraction),

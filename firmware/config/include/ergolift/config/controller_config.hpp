@@ -110,6 +110,10 @@ control::ControllerParameters<S> controller_parameters(const scenario::Parameter
   if (!(p.relaxed_task_weight >= 0.0) || !std::isfinite(p.relaxed_task_weight))
     throw InputError(where + "relaxed_task_weight: must be non-negative (" +
                      std::to_string(p.relaxed_task_weight) + ")");
+  p.reference_speed_fraction = scalar(set, where, "reference_speed_fraction");
+  if (!(p.reference_speed_fraction > 0.0 && p.reference_speed_fraction <= 1.0))
+    throw InputError(where + "reference_speed_fraction: must be above 0 and at most 1 (" +
+                     std::to_string(p.reference_speed_fraction) + ")");
   const double hold = scalar(set, where, "qp_failure_hold_ticks");
   if (!(hold >= 0.0 && hold <= 1e6 && hold == std::floor(hold)))
     throw InputError(where + "qp_failure_hold_ticks: must be a whole number of ticks from 0 to 1000000 (" +

@@ -123,7 +123,7 @@ class CollaborativeController {
               p.torque_weight_robot >= 0.0 && p.torque_weight_human >= 0.0 &&
               p.human_foot_wrench_weight >= 0.0 && p.wrench_regularization > 0.0 &&
               p.pinv_damping > 0.0 && p.qp_failure_hold_ticks >= 0 && p.released_grasp_weight >= 0.0 &&
-              p.relaxed_task_weight >= 0.0;
+              p.relaxed_task_weight >= 0.0 && p.reference_speed_fraction > 0.0;
     for (const auto& c : p.cones)
       ok = ok && c.friction > 0.0 && c.torsional_friction >= 0.0 && c.min_normal_force >= 0.0 &&
            c.x_min < c.x_max && c.y_min < c.y_max;
@@ -281,6 +281,15 @@ ControllerStatus CollaborativeController<S>::configure(const Parameters& p, Cloc
   if (!advancement_.configure(p.postures, p.n_postures, p.advancement_gain,
                               p.advancement_max_step, p.advancement_catch_up_rate))
     return ControllerStatus::bad_parameters;
+  {
+    RobotJoints v_max;
+    for (int j = 0; j < njR; ++j) {
+      const double v = Robot::joint_limits[j].velocity;
+      v_max(j) = v > 0.0 && std::isfinite(v) ? p.reference_speed_fraction * v
+                                             : std::numeric_limits<double>::infinity();
+    }
+    if (!advancement_.limit_joint_speeds(v_max)) return ControllerStatus::bad_parameters;
+  }
   for (int i = 0; i < nc; ++i) {
     contact_cone(p.cones[i], cone_C_[i], cone_d_[i]);
     const auto& c = S::contacts[i];

@@ -81,6 +81,8 @@ struct ControllerParameters {
   // After the supervisor held the references, psi catches up with the person at most this
   // fast (1/s; the lift's sweep of 16 takes 3 s, 10/s at its fastest).
   double advancement_catch_up_rate = 10.0;
+  // No reference joint faster than this fraction of its speed limit (S::Robot's velocity).
+  double reference_speed_fraction = scenario::defaults::reference_speed_fraction[0];
   // The supervisor's controlled lowering: psi to 0 along a minimum-jerk profile over this
   // time for the whole path (s; proportionally less from lower).
   double lowering_time = scenario::defaults::lowering_time[0];

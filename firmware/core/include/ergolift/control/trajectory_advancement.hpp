@@ -16,9 +16,16 @@
 // K_eff = (1 − exp(−K Δt)) / Δt, which equals K for K Δt ≪ 1 and is stable for every K.
 // (The paper prints the segment as s_i + Δs_i (psi - i - 1); the path through the postures
 // is the one above, which is continuous.)
+//
+// The references never ask a joint to move faster than its speed limit: on segment i,
+// |psi_dot| <= min_j v_max,j / |Δs_i,j|. A person faster than that leaves the robot behind,
+// which the supervisor's references watch sees; a path whose postures change branch
+// between neighbours (1.7 rad of elbow for 4 cm of box) is followed slowly instead of
+// flinging the robot through it.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -47,8 +54,25 @@ class TrajectoryAdvancement {
     max_step_ = max_step;
     psi_ = 0.0;
     psi_dot_ = 0.0;
+    limit_joint_speeds(Joints::Constant(std::numeric_limits<double>::infinity()));
     return true;
   }
+
+  // Per-joint speed limits of the references (rad/s, positive; infinity: none), after
+  // configure().
+  bool limit_joint_speeds(const Joints& v_max) noexcept {
+    if (!(v_max.array() > 0.0).all()) return false;
+    for (int i = 0; i + 1 < n_; ++i) {
+      double rate = std::numeric_limits<double>::infinity();
+      const Joints d = postures_[i + 1] - postures_[i];
+      for (int j = 0; j < NJ; ++j)
+        if (std::abs(d(j)) > 0.0) rate = std::min(rate, v_max(j) / std::abs(d(j)));
+      rate_max_[i] = rate;
+    }
+    return true;
+  }
+  // The largest |psi_dot| on segment i.
+  double rate_max(int i) const noexcept { return n_ < 2 ? 0.0 : rate_max_[std::clamp(i, 0, n_ - 2)]; }
 
   void reset(double psi) noexcept {
     psi_ = std::clamp(psi, 0.0, psi_max());
@@ -139,6 +163,12 @@ class TrajectoryAdvancement {
       if (std::abs(step) <= limit) catching_up_ = false;
       step = std::clamp(step, -limit, limit);
     }
+    // The segment the step leaves from (going down from a knot, the one below) and, if it
+    // crosses a knot, the one it enters.
+    const int from = step < 0.0 && psi_ == std::floor(psi_) ? segment(psi_) - 1 : segment(psi_);
+    const int to = step < 0.0 ? segment(std::max(psi_ + step, 0.0)) : segment(psi_ + step);
+    const double limit = std::min(rate_max(from), rate_max(to)) * dt;
+    step = std::clamp(step, -limit, limit);
     const double next = std::clamp(psi_ + step, 0.0, psi_max());
     psi_dot_ = (next - psi_) / dt;
     psi_ = next;
@@ -147,6 +177,7 @@ class TrajectoryAdvancement {
 
  private:
   std::array<Joints, MaxPostures> postures_{};
+  std::array<double, MaxPostures> rate_max_{};
   int n_ = 0;
   double gain_ = 0.0;
   double max_step_ = 0.5;

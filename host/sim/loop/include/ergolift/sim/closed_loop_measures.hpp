@@ -114,6 +114,17 @@ class ClosedLoopMeasures {
                    const World& world, const PersonTick& person) {
     for (int j = 0; j < out.tau_robot.size(); ++j)
       rep_.torque_ratio_max = std::max(rep_.torque_ratio_max, std::abs(out.tau_robot(j)) / world.effort_limits()(j));
+    // The references' joint speeds against the joints' limits (between consecutive ticks).
+    if (have_s_des_ && t > t_s_des_)
+      for (int j = 0; j < out.s_des.size(); ++j) {
+        const double v = S::Robot::joint_limits[j].velocity;
+        if (v > 0.0)
+          rep_.reference_speed_ratio_max = std::max(
+              rep_.reference_speed_ratio_max, std::abs(out.s_des(j) - s_des_prev_(j)) / (t - t_s_des_) / v);
+      }
+    s_des_prev_ = out.s_des;
+    t_s_des_ = t;
+    have_s_des_ = true;
     SimSample smp;
     smp.time = t;
     box_errors(in, out, smp);
@@ -281,6 +292,9 @@ class ClosedLoopMeasures {
   std::vector<double> tick_ms_;
   double sum_e2_[3]{}, sum_o2_ = 0.0, sum_axis2_[3]{}, sum_tau2_ = 0.0, sum_tau2_alone_ = 0.0;
   int failed_run_ = 0;
+  Eigen::Matrix<double, S::Robot::n_joints, 1> s_des_prev_;
+  double t_s_des_ = 0.0;
+  bool have_s_des_ = false;
   rbd::Workspace<Robot> ws_reference_;
   std::vector<double> z_reference_, z_person_;
 };

@@ -185,6 +185,7 @@ struct SimReport {
   double planned_compression_min = 0.0;  // N, the QP's f* grasp normal forces
   double cop_margin_min = 0.0;      // m, robot CoP inside its support polygon (> 0 inside)
   double torque_ratio_max = 0.0;    // max |τ_j| / effort_j of the commanded torques
+  double reference_speed_ratio_max = 0.0;  // max |ṡ_des,j| / velocity limit_j of the references
   bool torque_limit_exceeded = false;
   // How far the simulated robot's joints went beyond their URDF position limits (rad; 0 when
   // they stayed within), which joint and when. The simulated joints have no hard stops and
