@@ -4,10 +4,10 @@
 // (the run completes: no fall, the box not dropped, the QP never failing persistently, the
 // CoP inside the feet), no commanded torque beyond the effort limits, the supervisor's
 // reaction engaged within its stated ticks of the fault, and the run ending in the expected
-// state. Two faults do not survive yet and are not asserted here (firmware/rt/README.md):
-// both hands letting go (detected by the box's tilt, but the robot's point holds cannot hold
-// the box's pitch alone: it swings and the robot falls) and an arm's bus off (its drives keep
-// their last torques, which the controller does not know).
+// state. Both hands letting go is asserted in the lift only: detected by the box's tilt, the
+// box swings from the robot's point holds, which hold its pivot; lowering, the robot falls
+// 1.8 s after the release. An arm's bus off is not asserted (its drives keep their last
+// torques, which the controller does not know). firmware/rt/README.md has both.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -131,6 +131,27 @@ TEST(FaultSuite, TheSpecificationIsCheckedBeforeAnythingRuns) {
   opt.drives = "none";
   opt.inject = "emcy:torso_yaw@1";
   EXPECT_THROW(ergolift::sim::run_paper_simulation(opt), ergolift::InputError);
+}
+
+// Both hands let go as the box rises: the box's tilt engages hold_alone (the box needs
+// about 0.1 s to tilt the watch's 0.25 rad, then box_tilt_ticks), the box swings from the
+// robot's hands about the line between them, the robot holds that pivot and stays up, the
+// box never below its start and the torques within their limits.
+TEST(FaultSuite, BothHandsLettingGoInTheLiftLeaveTheBoxHangingFromTheRobotsHands) {
+  const double at = 2.5;
+  const SimReport r = run("lift", "let_go:both@" + std::to_string(at));
+  EXPECT_FALSE(r.failed) << r.failure;
+  EXPECT_GT(r.cop_margin_min, 0.01) << "the robot's CoP came near its feet's edges";
+  EXPECT_LE(r.torque_ratio_max, 1.0 + 1e-9);
+  EXPECT_GE(r.box_height[0], 0.35 - 0.2);
+  EXPECT_EQ(r.supervisor_final_state, "hold_alone");
+  bool engaged = false;
+  for (const auto& e : r.supervisor_events)
+    if (e.to == "hold_alone") {
+      engaged = true;
+      EXPECT_LE((e.time - at) / 1e-3, 100 + kTicks.box_tilt_ticks + 10) << e.cause;
+    }
+  EXPECT_TRUE(engaged);
 }
 
 }  // namespace

@@ -28,6 +28,7 @@
 #include "ergolift/control/trajectory_advancement.hpp"
 #include "ergolift/qp/dense_qp_solver.hpp"
 #include "ergolift/rbd/algorithms.hpp"
+#include "ergolift/spatial/skew.hpp"
 
 namespace ergolift::control {
 
@@ -72,7 +73,10 @@ class CollaborativeController {
   // their wrenches driven to zero with no compression asked, the robot holding the box alone
   // where it was when they let go. Off: the person's hands carry it again.
   void release_person_grasps(bool release) noexcept {
-    if (release && !grasps_released_) p_object_held_ = p_object_des_last_;
+    if (release && !grasps_released_) {
+      p_object_held_ = p_object_des_last_;
+      p_pivot_held_ = p_pivot_last_;
+    }
     grasps_released_ = release;
   }
   bool person_grasps_released() const noexcept { return grasps_released_; }
@@ -169,6 +173,21 @@ class CollaborativeController {
     return n > 0 ? Eigen::Vector3d(sum / n) : Eigen::Vector3d(human_.ws.p_IB[0]);
   }
 
+  // The midpoint of the handles the robot holds: the pivot of a box that hangs from its
+  // point holds.
+  Eigen::Vector3d robot_handles_midpoint() const noexcept {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (int k = 0; k < ncR; ++k) {
+      const int i = Sizes::robot_contacts[k];
+      if (is_grasp_[i]) {
+        sum += obj_.X_IH[i].translation();
+        ++n;
+      }
+    }
+    return n > 0 ? Eigen::Vector3d(sum / n) : Eigen::Vector3d(obj_.ws.p_IB[0]);
+  }
+
   Eigen::Vector3d human_hands_velocity() const noexcept {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int n = 0;
@@ -222,6 +241,7 @@ class CollaborativeController {
   bool follow_own_hands_ = false;
   bool lower_ = false;
   Eigen::Vector3d p_object_des_last_ = Eigen::Vector3d::Zero(), p_object_held_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_pivot_last_ = Eigen::Vector3d::Zero(), p_pivot_held_ = Eigen::Vector3d::Zero();
   bool warm_ = false;
   int failed_ticks_ = 0;
   static constexpr int anchor_k_ = first_robot_foot();
@@ -602,13 +622,31 @@ void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) 
       object_gains, is_grasp_, g_I, A.template middleRows<6>(kObjectPoseRow),
       b.template segment<6>(kObjectPoseRow));
   // Released: the robot's grasps hold the handles at points (the scenario's `hold: point`),
-  // which can hold the box's position but not turn it about the line between them, so the
-  // orientation rows become 0 = 0 and the box hangs from the robot's hands.
+  // which cannot turn the box about the line between them: it swings from the robot's hands.
+  // The orientation rows become 0 = 0, and the position rows hold that line's midpoint (the
+  // pivot P) where it was when the person let go, with the box's position gains:
+  //   a_P = a_O + α × r_OP + ω × (ω × r_OP),  (a_O, α) = P_o f + p_o,
+  // so the box's swing is left to its dynamics instead of asked to level (holding its origin
+  // asked the hands to force a swinging box's centre back, and a robot foot left the
+  // ground). The box's desired position is then where it hangs with the pivot held.
+  const Eigen::Vector3d p_IP = robot_handles_midpoint();
+  p_pivot_last_ = p_IP;
   if (grasps_released_) {
+    const Eigen::Vector3d r_OP = p_IP - in.q_object.p_IB;
+    const Eigen::Vector3d w = in.nu_object.template tail<3>();
+    const Eigen::Vector3d v_IP = in.nu_object.template head<3>() + w.cross(r_OP);
+    Eigen::Matrix<double, 3, 6> S_P;
+    S_P << Eigen::Matrix3d::Identity(), -spatial::skew(r_OP);
+    const Eigen::Vector3d a_P = -p_.object_kd.template head<3>().cwiseProduct(v_IP) -
+                                p_.object_kp.template head<3>().cwiseProduct(p_IP - p_pivot_held_);
+    A.template middleRows<3>(kObjectPoseRow).noalias() = S_P * obj_acc_.P;
+    b.template segment<3>(kObjectPoseRow) = a_P - S_P * obj_acc_.p - w.cross(w.cross(r_OP));
     A.template middleRows<3>(kObjectPoseRow + 3).setZero();
     b.template segment<3>(kObjectPoseRow + 3).setZero();
+    out.p_object_des = in.q_object.p_IB + (p_pivot_held_ - p_IP);
+  } else {
+    out.p_object_des = p_IO_des;
   }
-  out.p_object_des = p_IO_des;
   out.object_position_error = e.e_p;
   out.object_orientation_error = e.e_R;
 }
