@@ -6,8 +6,8 @@
 // reaction engaged within its stated ticks of the fault, and the run ending in the expected
 // state. Both hands letting go is asserted in the lift only: detected by the box's tilt, the
 // box swings from the robot's point holds, which hold its pivot; lowering, the robot falls
-// 1.8 s after the release. An arm's bus off is not asserted (its drives keep their last
-// torques, which the controller does not know). firmware/rt/README.md has both.
+// 1.8 s after the release. An arm's bus off is not asserted (its drives hold their joints,
+// which the controller does not plan for). firmware/rt/README.md has both.
 #include <gtest/gtest.h>
 
 #include <string>

@@ -141,4 +141,57 @@ TEST(SimulatedDrive, HeartbeatEveryPeriod) {
   EXPECT_TRUE(out.empty());
 }
 
+// Cut off from its master (no SYNC for sync_timeout_ns while operation enabled), the drive
+// quick-stops on its own, says so in an EMCY that may never arrive, and holds its joint where
+// it was with its own loop, within hold_max rated torques; the master's disable voltage ends
+// the hold. Without the watchdog the latched torque stays.
+TEST(SimulatedDrive, LosingTheMastersSyncHoldsTheJointWhereItWas) {
+  for (const std::int64_t timeout : {std::int64_t{0}, std::int64_t{50}}) {
+    SCOPED_TRACE(timeout);
+    sim::SimulatedDriveSettings s;
+    s.node = 2;
+    s.scaling = {4096, 10, 1.0, 1.0, 0.0};  // 10 N m rated at the joint
+    s.sync_timeout_ns = timeout;
+    sim::SimulatedDrive d(s);
+    std::vector<can::Frame> out;
+    d.power_on(0, out);
+    d.on_frame(canopen::nmt_frame(canopen::NmtCommand::start, 2), 0, out);
+    std::int64_t t = 0;
+    for (std::uint16_t cw : {cia402::controlword::shutdown, cia402::controlword::switch_on,
+                             cia402::controlword::enable_operation}) {
+      d.on_frame(command(2, cw, 500), ++t, out);
+      d.on_frame(canopen::sync_frame(), ++t, out);
+    }
+    ASSERT_EQ(d.state(), cia402::State::operation_enabled);
+    d.set_joint_state(0.3, 0.0, 0.0);
+    out.clear();
+    d.tick(t + 50, out);  // 50 after the last SYNC: not beyond the timeout
+    EXPECT_FALSE(d.holding());
+    d.tick(t + 51, out);
+    if (timeout == 0) {
+      EXPECT_FALSE(d.holding());
+      EXPECT_EQ(d.state(), cia402::State::operation_enabled);
+      EXPECT_NEAR(d.commanded_torque(), 5.0, 1e-12);
+      continue;
+    }
+    ASSERT_TRUE(d.holding());
+    EXPECT_EQ(d.state(), cia402::State::quick_stop_active);
+    EXPECT_EQ(d.last_transition(), 11);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].id, 0x082u);
+    EXPECT_EQ(can::get_u16(&out[0].data[0]), 0x8100);
+    EXPECT_NEAR(d.commanded_torque(), 0.0, 1e-12);  // where it was, at rest
+    d.set_joint_state(0.35, 0.1, 0.0);
+    EXPECT_NEAR(d.commanded_torque(), -10.0 * (20.0 * 0.05 + 1.0 * 0.1), 1e-9);
+    d.set_joint_state(1.3, 0.0, 0.0);
+    EXPECT_NEAR(d.commanded_torque(), -30.0, 1e-12);  // hold_max
+    // The master back: its disable voltage ends the hold, torque off.
+    d.on_frame(command(2, cia402::controlword::disable_voltage, 0), t + 60, out);
+    d.on_frame(canopen::sync_frame(), t + 61, out);
+    EXPECT_FALSE(d.holding());
+    EXPECT_EQ(d.state(), cia402::State::switch_on_disabled);
+    EXPECT_EQ(d.commanded_torque(), 0.0);
+  }
+}
+
 }  // namespace

@@ -16,6 +16,13 @@ std::uint16_t SimulatedDrive::statusword() const {
 }
 
 double SimulatedDrive::commanded_torque() const {
+  if (holding_ && state_ == cia402::State::quick_stop_active) {
+    const double rated = settings_.scaling.gear_ratio * settings_.scaling.rated_torque;
+    const double tau = -rated * (settings_.hold_stiffness * (position_ - held_position_) +
+                                 settings_.hold_damping * velocity_);
+    const double max = settings_.hold_max * rated;
+    return tau > max ? max : tau < -max ? -max : tau;
+  }
   if (state_ != cia402::State::operation_enabled || mode_ != cia402::kCyclicSynchronousTorque)
     return 0.0;
   return settings_.scaling.torque(target_torque_);
@@ -44,6 +51,8 @@ void SimulatedDrive::power_on(std::int64_t now_ns, Frames& out) {
   mode_ = 0;
   pending_valid_ = false;
   error_code_ = 0;
+  last_sync_ns_ = -1;
+  holding_ = false;
   send(canopen::heartbeat_frame(settings_.node, canopen::NmtState::boot_up), now_ns, out);
   nmt_ = canopen::NmtState::pre_operational;
   last_heartbeat_ns_ = now_ns;
@@ -54,6 +63,19 @@ void SimulatedDrive::tick(std::int64_t now_ns, Frames& out) {
   if (state_ == cia402::State::fault_reaction_active) {
     state_ = cia402::State::fault;  // transition 14: the reaction (torque off) is done
     last_transition_ = 14;
+  }
+  if (settings_.sync_timeout_ns > 0 && last_sync_ns_ >= 0 && !holding_ &&
+      state_ == cia402::State::operation_enabled && mode_ == cia402::kCyclicSynchronousTorque &&
+      now_ns - last_sync_ns_ > settings_.sync_timeout_ns) {
+    state_ = cia402::State::quick_stop_active;  // transition 11, by the drive itself
+    last_transition_ = 11;
+    holding_ = true;
+    held_position_ = position_;
+    error_code_ = 0x8100;  // communication, generic
+    canopen::Emergency e;
+    e.error_code = error_code_;
+    e.error_register = 0x11;  // generic and communication error
+    send(canopen::emcy_frame(settings_.node, e), now_ns, out);
   }
   if (heartbeat_enabled_ && now_ns - last_heartbeat_ns_ >= settings_.heartbeat_period_ns) {
     last_heartbeat_ns_ = now_ns;
@@ -83,6 +105,7 @@ void SimulatedDrive::apply_command(std::int64_t now_ns, Frames& out) {
   if (t.number != 0) {
     state_ = t.next;
     last_transition_ = t.number;
+    if (state_ != cia402::State::quick_stop_active) holding_ = false;
     if (t.number == 15 && error_code_ != 0) {
       error_code_ = 0;
       send(canopen::emcy_frame(settings_.node, canopen::Emergency{}), now_ns, out);  // reset
@@ -126,6 +149,7 @@ void SimulatedDrive::on_frame(const can::Frame& f, std::int64_t now_ns, Frames& 
   if (f.id == canopen::kSyncCobId && f.length <= 1) {
     if (nmt_ != canopen::NmtState::operational) return;
     ++syncs_;
+    last_sync_ns_ = now_ns;
     apply_command(now_ns, out);
     send_feedback(now_ns, out);
     return;

@@ -4,7 +4,8 @@
 
 namespace ergolift::sim {
 
-SimulatedDrives::SimulatedDrives(const platform::DrivesConfig& config, const std::vector<std::string>& joints) {
+SimulatedDrives::SimulatedDrives(const platform::DrivesConfig& config, const std::vector<std::string>& joints,
+                                 std::int64_t sync_timeout_ns) {
   platform::DrivesConfig ordered;
   std::string error;
   if (!platform::order_drives(config, joints, ordered, error)) throw std::invalid_argument(error);
@@ -19,6 +20,7 @@ SimulatedDrives::SimulatedDrives(const platform::DrivesConfig& config, const std
     s.packed_slot = slot[d.bus]++;
     s.scaling = d.scaling;
     s.heartbeat_period_ns = static_cast<std::int64_t>(ordered.heartbeat_period * 1e9);
+    s.sync_timeout_ns = sync_timeout_ns;
     group_.add(s);
   }
   measured_torque_.assign(joints.size(), 0.0);

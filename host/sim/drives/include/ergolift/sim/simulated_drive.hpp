@@ -30,6 +30,16 @@ struct SimulatedDriveSettings {
   std::uint8_t packed_slot = 0;
   can::JointScaling scaling{};
   std::int64_t heartbeat_period_ns = 50'000'000;
+  // The reaction to losing the master, as a drive configured for a robot that must not go
+  // limp under load (CiA 402's abort connection option 0x6007 = 3, quick stop, with quick stop
+  // option 0x605A = 6, stay in quick stop active): no SYNC for `sync_timeout_ns` while
+  // operation enabled, and the drive holds the joint where it is with its own loop,
+  // τ = −k (q − q_held) − d q̇ within ±`hold_max`. 0: no watchdog, the latched torque stays.
+  // The gains are per newton metre of the joint's rated torque (gear ratio × 0x6076).
+  std::int64_t sync_timeout_ns = 50'000'000;
+  double hold_stiffness = 20.0;  // N m/rad per N m rated
+  double hold_damping = 1.0;     // N m s/rad per N m rated
+  double hold_max = 3.0;         // rated torques
 };
 
 class SimulatedDrive {
@@ -42,14 +52,16 @@ class SimulatedDrive {
   void power_on(std::int64_t now_ns, Frames& out);
   // A frame seen on the drive's bus (frames of other buses are ignored).
   void on_frame(const can::Frame& frame, std::int64_t now_ns, Frames& out);
-  // Time passing: heartbeats, the end of a fault reaction.
+  // Time passing: heartbeats, the end of a fault reaction, the master's SYNC missed.
   void tick(std::int64_t now_ns, Frames& out);
 
   // Joint side, SI units.
   void set_joint_state(double position, double velocity, double measured_torque);
   // Joint torque [N m] the drive applies: the latched target while operation enabled in
-  // cyclic synchronous torque mode, otherwise 0.
+  // cyclic synchronous torque mode, its holding torque after losing the master, otherwise 0.
   [[nodiscard]] double commanded_torque() const;
+  // The drive lost its master and holds its joint (sync_timeout_ns).
+  [[nodiscard]] bool holding() const { return holding_; }
 
   // Fault injection.
   void inject_fault(std::uint16_t error_code, std::int64_t now_ns, Frames& out);  // 13, EMCY
@@ -81,6 +93,9 @@ class SimulatedDrive {
   std::int8_t mode_ = 0;
   std::uint8_t last_transition_ = 0;
   std::int64_t last_heartbeat_ns_ = 0;
+  std::int64_t last_sync_ns_ = -1;  // none yet
+  bool holding_ = false;
+  double held_position_ = 0.0;
   bool powered_ = false;
   bool silent_ = false;
   bool feedback_enabled_ = true;

@@ -25,7 +25,10 @@ class SimulatedDrives {
  public:
   // `joints`: the robot's driven joints in the controller's order, each with a drive in
   // `config`. Throws std::invalid_argument naming the file and the joint otherwise.
-  SimulatedDrives(const platform::DrivesConfig& config, const std::vector<std::string>& joints);
+  // `sync_timeout_ns`: each drive's watchdog on the master's SYNC (SimulatedDriveSettings;
+  // 0: none).
+  SimulatedDrives(const platform::DrivesConfig& config, const std::vector<std::string>& joints,
+                  std::int64_t sync_timeout_ns = SimulatedDriveSettings{}.sync_timeout_ns);
 
   // Power: boot-up messages out. Returns the frames sent.
   std::size_t power_on(platform::Transport& t, std::int64_t now_ns);

@@ -49,7 +49,10 @@ class RealtimeRobotLink {
   // Throws std::invalid_argument (bad specs) or std::runtime_error (the sockets).
   RealtimeRobotLink(const std::string& drives_spec, const std::string& sensors_spec,
                     const platform::DrivesConfig& drives, std::int64_t period_ns)
-      : drives_(drives, {S::Robot::joint_names.begin(), S::Robot::joint_names.end()}), clock_(period_ns),
+      // No SYNC watchdog in the drives: on a machine that is not real-time the robot
+      // computer's process can be descheduled for longer than a drive waits; the lockstep
+      // simulation (robot_computer_link.hpp) runs the watchdog on simulated time.
+      : drives_(drives, {S::Robot::joint_names.begin(), S::Robot::joint_names.end()}, 0), clock_(period_ns),
         sensors_spec_(sensors_spec) {
     std::uint16_t local = 0, peer = 0, s_local = 0, s_peer = 0;
     if (!platform::parse_udp_ports(drives_spec, local, peer))
