@@ -133,9 +133,15 @@ PipelineRun run_pipeline(double stall_at_s = 0.0, double stall_s = 0.0) {
   while (!fs::exists(references) && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   if (!fs::exists(references)) return run;
+  // This machine is not real-time: a process descheduled for a few milliseconds overruns
+  // three cycles in a row, which on a robot computer engages safe hold (the default,
+  // supervisor_overrun_ticks 3) and here would only measure the machine. The test asks for
+  // 25 consecutive overruns, so that the pipeline is what it measures.
+  const fs::path parameters = dir / "parameters.yaml";
+  std::ofstream(parameters) << "supervisor_overrun_ticks: 25\n";
   run.rt = spawn({ERGOLIFT_RT_BIN, "run", "--clock", "realtime", "--can", "udp:" + rt_can + ":" + sim_can,
                   "--sensors", "udp:" + rt_sensors + ":" + sim_sensors, "--human", "dds", "--references",
-                  references.string()},
+                  references.string(), "--parameters", parameters.string()},
                  dir, "rt");
   if (stall_s > 0.0 && run.rt.pid != 0) {
     std::this_thread::sleep_for(std::chrono::duration<double>(stall_at_s));
