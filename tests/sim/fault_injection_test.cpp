@@ -5,8 +5,8 @@
 // CoP inside the feet), no commanded torque beyond the effort limits, the supervisor's
 // reaction engaged within its stated ticks of the fault, and the run ending in the expected
 // state. Both hands letting go is asserted in the lift only: detected by the box's tilt, the
-// box swings from the robot's point holds, which hold its pivot; lowering, the robot falls
-// 1.8 s after the release. An arm's bus off is not asserted (its drives hold their joints,
+// box swings from the robot's point holds, which hold its pivot; lowering, the pivot is
+// 0.15 m below where it was held 1.8 s after the release (the box dropped). An arm's bus off is not asserted (its drives hold their joints,
 // which the controller does not plan for). firmware/rt/README.md has both.
 #include <gtest/gtest.h>
 

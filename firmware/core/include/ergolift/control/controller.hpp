@@ -644,10 +644,11 @@ void CollaborativeController<S>::assemble_tasks(const Inputs& in, Outputs& out) 
     A.template middleRows<3>(kObjectPoseRow + 3).setZero();
     b.template segment<3>(kObjectPoseRow + 3).setZero();
     out.p_object_des = in.q_object.p_IB + (p_pivot_held_ - p_IP);
+    out.object_position_error = p_IP - p_pivot_held_;  // p − p_des, as the pivot is held
   } else {
     out.p_object_des = p_IO_des;
+    out.object_position_error = e.e_p;
   }
-  out.object_position_error = e.e_p;
   out.object_orientation_error = e.e_R;
 }
 
