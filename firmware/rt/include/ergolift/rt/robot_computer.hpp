@@ -116,10 +116,16 @@ class RobotComputer {
     }
     if (phase != Phase::run) return r;
     *in_ = sensors;
+    // A joint on a bus that is off has no feedback: its last reading stays, and its drive,
+    // hearing no master, holds it there (simulated_drive.hpp). Its last velocity is stale:
+    // integrated by the encoder check it would move the joint in the model for good (it did:
+    // 10,799 readings replaced in one lift) while the real one stands. Held, it is at rest.
     typename safety::EncoderCheck<S::Robot::n_joints>::Joints s, s_dot;
     for (int j = 0; j < S::Robot::n_joints; ++j) {
-      s(j) = drives_.position(static_cast<std::size_t>(j));
-      s_dot(j) = drives_.velocity(static_cast<std::size_t>(j));
+      const auto jj = static_cast<std::size_t>(j);
+      const bool off = (drives_.master().joint(jj).conditions & can::condition::bus_off) != 0;
+      s(j) = drives_.position(jj);
+      s_dot(j) = off ? 0.0 : drives_.velocity(jj);
     }
     r.encoders_replaced = encoder_check_.apply(s, s_dot, last_now_ns_ > 0 ? static_cast<double>(now_ns - last_now_ns_) * 1e-9 : 0.0);
     last_now_ns_ = now_ns;
