@@ -1,5 +1,8 @@
 #include "ergolift/codegen/ir_builder.hpp"
 
+#include "ergolift/codegen/urdf_text_check.hpp"
+#include "ergolift/printable.hpp"
+
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -250,13 +253,14 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& path) {
   if (!file) throw InputError(path + ": cannot open the URDF file");
   std::stringstream text;
   text << file.rdbuf();
+  check_urdf_text(path, text.str());
   CapturingHandler handler;
   console_bridge::useOutputHandler(&handler);
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
   console_bridge::restorePreviousOutputHandler();
   if (!model)
     throw InputError(path + ": not a valid URDF: " +
-                     (handler.first_error.empty() ? "parse failed" : handler.first_error));
+                     (handler.first_error.empty() ? "parse failed" : printable(handler.first_error, 200)));
   reject_loops(path, *model);
   return model;
 }

@@ -245,7 +245,7 @@ void order_as_driven(const Reader& r, const YAML::Node& root, DrivesConfig& c) {
   if (driven.IsDefined() && driven.IsSequence()) {
     std::vector<JointDriveConfig> ordered;
     for (std::size_t i = 0; i < driven.size(); ++i) {
-      const std::string name = driven[i].as<std::string>();
+      const std::string name = r.text(driven[i], "agents.robot.driven_joints[" + std::to_string(i) + "]");
       bool found = false;
       for (const auto& j : c.joints)
         if (j.name == name) {
@@ -296,7 +296,7 @@ DrivesConfigResult parse_drives_config(const std::string& yaml_text, const std::
   } catch (const Failure& f) {
     result.error = f.message;
   } catch (const YAML::Exception& e) {
-    result.error = path + ":" + std::to_string(e.mark.line + 1) + ": YAML: " + e.msg;
+    result.error = path + ":" + std::to_string(e.mark.line + 1) + ": YAML: " + printable(e.msg);
   }
   return result;
 }

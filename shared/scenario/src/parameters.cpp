@@ -34,7 +34,7 @@ void read_parameters(const YAML::Node& node, const std::string& path, const std:
   const std::string map_field = field.empty() ? "(top level)" : field;
   if (!node.IsMap()) r.fail(node, map_field, "expected a map");
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = r.key(kv.first, map_field);
     const auto it = parameters.find(key);
     if (it == parameters.end()) r.fail(kv.first, map_field, "unknown key '" + key + "'");
     const std::string key_field = field.empty() ? key : field + "." + key;

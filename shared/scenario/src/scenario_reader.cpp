@@ -12,6 +12,9 @@
 namespace ergolift::scenario {
 namespace {
 
+constexpr double kMaxGravity = 100.0;  // m/s^2, ten times Earth's
+
+
 namespace fs = std::filesystem;
 
 // The scenario's field types on top of the shared one-line errors.
@@ -70,7 +73,7 @@ AgentSpec read_agent(const Reader& r, const YAML::Node& node, const std::string&
   if (const YAML::Node held = node["held_joints"]) {
     if (!held.IsMap()) r.fail(held, field + ".held_joints", "expected a map joint: value");
     for (const auto& kv : held) {
-      const std::string joint = kv.first.as<std::string>();
+      const std::string joint = r.key(kv.first, field + ".held_joints");
       const double value = r.number(kv.second, field + ".held_joints." + joint);
       for (const auto& d : agent.driven_joints)
         if (d == joint)
@@ -201,7 +204,15 @@ Scenario load_scenario(const std::string& path) {
   for (char ch : s.name)
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'))
       r.fail(root["name"], "name", "must be a C++ identifier ('" + s.name + "')");
-  if (root["gravity"]) s.gravity = r.vector3(root["gravity"], "gravity");
+  if (root["gravity"]) {
+    s.gravity = r.vector3(root["gravity"], "gravity");
+    // Finite numbers can still be no gravity a body meets: -1e300 passes every parse and
+    // turns every torque, and the planner's postures, into inf and NaN.
+    if (!(s.gravity.norm() <= kMaxGravity))
+      r.fail(root["gravity"], "gravity",
+             "magnitude " + std::to_string(s.gravity.norm()) + " m/s^2 is beyond " +
+                 std::to_string(static_cast<int>(kMaxGravity)) + " (Earth's is 9.81)");
+  }
 
   const YAML::Node agents = r.required(root, "(top level)", "agents");
   r.only_keys(agents, "agents", {"robot", "human", "object"});

@@ -2,11 +2,13 @@
 // code other than zero, and no output at all.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 namespace fs = std::filesystem;
 
@@ -163,6 +165,44 @@ TEST_F(BadInput, InertiaBreaksTriangleInequality) {
   expect_one_line_error({"arm.urdf", "link 'link1'", "triangle inequality"});
 }
 
+// urdfdom reads "1,5" as 1 and "heavy", "nan" or "0.0l" as a massless link or a zero
+// inertia, and would have the generator bake those dynamics: the text is checked itself.
+class MalformedNumber : public BadInput,
+                        public ::testing::WithParamInterface<std::tuple<std::string, std::string, std::string>> {};
+
+TEST_P(MalformedNumber, NamesTheFileLineElementAndValue) {
+  const auto& [from, to, value] = GetParam();
+  std::string urdf = arm_urdf();
+  const std::size_t at = urdf.find(from);
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, from.size(), to);
+  write("arm.urdf", urdf);
+  write("scenario.yaml", arm_scenario());
+  const std::string line = std::to_string(1 + std::count(urdf.begin(), urdf.begin() + at, '\n'));
+  expect_one_line_error({"arm.urdf:" + line + ":", "\"" + value + "\"", "link 'link1'"});
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Urdf, MalformedNumber,
+    ::testing::Values(std::tuple<std::string, std::string, std::string>{R"(<mass value="1"/>)", R"(<mass value="1,5"/>)", R"(1,5)"},
+                      std::tuple<std::string, std::string, std::string>{R"(<mass value="1"/>)", R"(<mass value="nan"/>)", R"(nan)"},
+                      std::tuple<std::string, std::string, std::string>{R"(<mass value="1"/>)", R"(<mass value="heavy"/>)", R"(heavy)"},
+                      std::tuple<std::string, std::string, std::string>{R"(<mass value="1"/>)", R"(<mass value="0x10"/>)", R"(0x10)"},
+                      std::tuple<std::string, std::string, std::string>{R"(<mass value="1"/>)", R"(<mass value=""/>)", R"()"},
+                      std::tuple<std::string, std::string, std::string>{R"(ixx="0.01" iyy="0.01" izz="0.005")", R"(ixx="0.0l" iyy="0.01" izz="0.005")", R"(0.0l)"},
+                      std::tuple<std::string, std::string, std::string>{R"(<origin xyz="0 0 0.2"/>)", R"(<origin xyz="0 nan 0.2"/>)", R"(0 nan 0.2)"},
+                      std::tuple<std::string, std::string, std::string>{R"(<origin xyz="0 0 0.2"/>)", R"(<origin xyz="0 0"/>)", R"(0 0)"},
+                      std::tuple<std::string, std::string, std::string>{R"(<origin xyz="0 0 0.2"/>)", R"(<origin xyz="0 0 1e999"/>)", R"(0 0 1e999)"}));
+
+TEST_F(BadInput, MalformedJointNumberNamesTheJoint) {
+  std::string urdf = arm_urdf();
+  const std::string from = R"(effort="10")";
+  urdf.replace(urdf.find(from), from.size(), R"(effort="ten")");
+  write("arm.urdf", urdf);
+  write("scenario.yaml", arm_scenario());
+  expect_one_line_error({"arm.urdf:", "<limit effort=\"ten\">", "joint 'shoulder'", "'ten' is not a number"});
+}
+
 TEST_F(BadInput, MissingRequiredKey) {
   write("arm.urdf", arm_urdf());
   write("scenario.yaml", "agents:\n  robot:\n    urdf: arm.urdf\n    driven_joints: [shoulder]\n");
@@ -191,6 +231,12 @@ TEST_F(BadInput, NotANumber) {
   write("arm.urdf", arm_urdf());
   write("scenario.yaml", arm_scenario("    held_joints: {}\n", "gravity: [0, 0, down]\n"));
   expect_one_line_error({"scenario.yaml", "gravity", "'down'"});
+}
+
+TEST_F(BadInput, GravityBeyondAnyPlanet) {
+  write("arm.urdf", arm_urdf());
+  write("scenario.yaml", arm_scenario("    held_joints: {}\n", "gravity: [0, 0, -1e300]\n"));
+  expect_one_line_error({"scenario.yaml", "gravity", "beyond 100"});
 }
 
 TEST_F(BadInput, MassWithoutInertia) {

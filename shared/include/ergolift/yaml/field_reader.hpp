@@ -4,6 +4,8 @@
 // reader from FieldReader<Error> and adds its own field types; fail() throws Error{message}.
 #include <yaml-cpp/yaml.h>
 
+#include "ergolift/printable.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
@@ -25,13 +27,16 @@ class FieldReader {
   // "<file>:<line>: malformed YAML: <reason>".
   [[nodiscard]] YAML::Node load(const std::string& what) const {
     if (!std::filesystem::is_regular_file(path_)) throw Error{path_ + ": cannot open the " + what};
+    YAML::Node root;
     try {
-      return YAML::LoadFile(path_);
+      root = YAML::LoadFile(path_);
     } catch (const YAML::Exception& e) {
       std::ostringstream out;
-      out << path_ << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
+      out << path_ << ":" << e.mark.line + 1 << ": malformed YAML: " << printable(e.msg);
       throw Error{out.str()};
     }
+    reject_duplicate_keys(root);
+    return root;
   }
   [[nodiscard]] int line(const YAML::Node& node) const { return node.Mark().line + 1; }
 
@@ -40,8 +45,15 @@ class FieldReader {
     std::ostringstream out;
     out << path_;
     if (node.IsDefined() && node.Mark().line >= 0) out << ":" << node.Mark().line + 1;
-    out << ": " << field << ": " << message;
+    // The field and the message hold the file's own text (keys, values): one line whatever it is.
+    out << ": " << printable(field, 200) << ": " << printable(message, 400);
     throw Error{out.str()};
+  }
+
+  // A map's key as text; a key that is itself a list or a map is refused.
+  [[nodiscard]] std::string key(const YAML::Node& k, const std::string& field) const {
+    if (!k.IsScalar()) fail(k, field, "a key must be a plain name, not a list or a map");
+    return k.Scalar();
   }
 
   // Rejects every key of a map that is not in `allowed`.
@@ -49,7 +61,7 @@ class FieldReader {
                  std::initializer_list<const char*> allowed) const {
     if (!node.IsMap()) fail(node, field, "expected a map");
     for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = this->key(kv.first, field);
       bool known = false;
       for (const char* a : allowed) known = known || key == a;
       if (!known) fail(kv.first, field, "unknown key '" + key + "'");
@@ -101,6 +113,24 @@ class FieldReader {
   }
 
  private:
+  // yaml-cpp keeps both entries of a key written twice and answers lookups with one of them:
+  // the other value would be ignored without a word.
+  void reject_duplicate_keys(const YAML::Node& node) const {
+    if (node.IsSequence())
+      for (const auto& item : node) reject_duplicate_keys(item);
+    if (!node.IsMap()) return;
+    std::vector<std::pair<std::string, int>> seen;
+    for (const auto& kv : node) {
+      if (kv.first.IsScalar()) {
+        for (const auto& [name, line] : seen)
+          if (name == kv.first.Scalar())
+            fail(kv.first, name, "duplicate key (first at line " + std::to_string(line) + ")");
+        seen.emplace_back(kv.first.Scalar(), this->line(kv.first));
+      }
+      reject_duplicate_keys(kv.second);
+    }
+  }
+
   std::string path_;
 };
 
