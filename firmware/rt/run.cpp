@@ -51,6 +51,40 @@ bool write_record(const std::string& path, const platform::CandumpLog& log) {
   return true;
 }
 
+// The trace's channels by name onto the scenario's buses: a frame on "can1" is the bus the
+// scenario calls can1, whatever order the trace met them in. A channel the scenario does not
+// have, or a bus of the scenario the trace never mentions, is a trace of another robot.
+bool assign_trace_buses(const std::string& path, const platform::DrivesConfig& drives,
+                        platform::CandumpLog& log, std::string& error) {
+  std::string names;
+  for (const auto& b : drives.buses) names += (names.empty() ? "" : ", ") + b.interface;
+  if (log.frames.empty()) {
+    error = path + ": no frames";
+    return false;
+  }
+  std::vector<std::uint8_t> to_bus(log.interfaces.size());
+  std::vector<bool> seen(drives.buses.size(), false);
+  for (std::size_t c = 0; c < log.interfaces.size(); ++c) {
+    std::size_t b = 0;
+    while (b < drives.buses.size() && drives.buses[b].interface != log.interfaces[c]) ++b;
+    if (b == drives.buses.size()) {
+      error = path + ": interface '" + log.interfaces[c] + "' is not a bus of the scenario (" + names + ")";
+      return false;
+    }
+    to_bus[c] = static_cast<std::uint8_t>(b);
+    seen[b] = true;
+  }
+  for (std::size_t b = 0; b < drives.buses.size(); ++b)
+    if (!seen[b]) {
+      error = path + ": the scenario's bus '" + drives.buses[b].interface + "' has no frames in the trace";
+      return false;
+    }
+  for (auto& f : log.frames) f.bus = to_bus[f.bus];
+  log.interfaces.clear();
+  for (const auto& b : drives.buses) log.interfaces.push_back(b.interface);
+  return true;
+}
+
 int run_replay(const Options& o, const std::string& dir) {
   platform::CandumpLog bus, feedback, expected;
   std::vector<CycleRow> rows;
@@ -63,7 +97,16 @@ int run_replay(const Options& o, const std::string& dir) {
   auto computer = std::make_unique<Computer>();
   platform::DrivesConfig drives;
   if (!configure(o, dir + "/references.yaml", *computer, drives)) return 1;
+  if (!assign_trace_buses(dir + "/can.log", drives, bus, error)) {
+    std::cerr << "error: " << error << "\n";
+    return 1;
+  }
   split_trace(bus, feedback, expected);
+  if (expected.frames.empty() || feedback.frames.empty()) {
+    std::cerr << "error: " << dir << "/can.log: " << expected.frames.size() << " command and "
+              << feedback.frames.size() << " feedback frames: nothing to replay against\n";
+    return 1;
+  }
   const std::int64_t t0 = feedback.frames.empty() ? 0 : feedback.frames.front().timestamp_ns;
   platform::ReplayTransport replay(std::move(feedback), expected.frames.size() + 1024);
   auto sensors = std::make_unique<control::ControllerInputs<S>>();
@@ -90,6 +133,11 @@ int run_replay(const Options& o, const std::string& dir) {
             << " counts, tolerance " << o.torque_tolerance << ")\n";
   if (!c.match) {
     std::cerr << "error: " << dir << "/can.log: " << c.first_mismatch << "\n";
+    return 1;
+  }
+  if (failed_ticks > 0) {
+    std::cerr << "error: " << dir << "/cycles.csv: " << failed_ticks << " of " << run_cycles
+              << " controller ticks failed\n";
     return 1;
   }
   return 0;
@@ -205,7 +253,12 @@ int run_udp(const Options& o) {
     }
   }
   events.finish();
-  if (recording && !write_record(o.record, recording->log())) return 1;
+  if (recording) {
+    // The lockstep clock is the simulator's, from 0: the record is moved to the epoch.
+    platform::CandumpLog log = recording->log();
+    if (platform::on_own_clock(log)) platform::shift_timestamps(log, platform::epoch_now_ns());
+    if (!write_record(o.record, log)) return 1;
+  }
   std::cout << "ergolift-rt run: " << cycles << " cycles over " << o.can << " (" << run_cycles
             << " controller ticks, " << failed_ticks << " failed; " << fault_cycles
             << " with a drive in fault), " << tunnel->malformed()
@@ -219,6 +272,11 @@ int run_udp(const Options& o) {
 }  // namespace
 
 int run_loop(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::cout << kRunUsage;
+      return 0;
+    }
   Options o;
   if (!parse_run_options(argc, argv, o)) return 2;
   if (o.clock == "realtime") {

@@ -238,6 +238,62 @@ TEST(HilReplay, MalformedTraceFilesGiveOneLineErrorsWithTheFileAndTheLine) {
   }
 }
 
+// Replaces every " FROM " of can.log's interface column by " TO " (and TO by FROM: a swap).
+void swap_interfaces(const fs::path& d, const std::string& a, const std::string& b) {
+  std::istringstream in(read_text(d / "trace" / "can.log"));
+  std::string line, out;
+  while (std::getline(in, line)) {
+    const std::size_t at = line.find(')') + 2;
+    const std::size_t end = line.find(' ', at);
+    const std::string name = line.substr(at, end - at);
+    out += line.substr(0, at) + (name == a ? b : name == b ? a : name) + line.substr(end) + "\n";
+  }
+  write_text(d / "trace" / "can.log", out);
+}
+
+// A gate that passes an empty or mismatched trace is a broken gate.
+TEST(HilReplay, AnEmptyOrMismatchedTraceFails) {
+  {
+    const fs::path d = copy_trace("empty_log");
+    write_text(d / "trace" / "can.log", "");
+    const RtRun r = run_rt("--can replay:" + (d / "trace").string(), d);
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_NE(r.err.find("can.log: no frames"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    fs::remove_all(d);
+  }
+  {
+    const fs::path d = copy_trace("renamed_bus");
+    swap_interfaces(d, "can3", "vcan7");
+    const RtRun r = run_rt("--can replay:" + (d / "trace").string(), d);
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_NE(r.err.find("interface 'vcan7' is not a bus of the scenario (can0, can1, can2, can3, can4)"),
+              std::string::npos) << r.err;
+    fs::remove_all(d);
+  }
+  {
+    const fs::path d = copy_trace("swapped_buses");
+    swap_interfaces(d, "can0", "can1");
+    const RtRun r = run_rt("--can replay:" + (d / "trace").string(), d);
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    fs::remove_all(d);
+  }
+  for (const char* bad : {"nan", "inf", "-inf", "0x10", "1e999"}) {
+    const fs::path d = copy_trace(std::string("value_") + bad);
+    std::string csv = read_text(d / "trace" / "cycles.csv");
+    std::size_t at = 0;
+    for (int l = 0; l < 2; ++l) at = csv.find('\n', at) + 1;
+    for (int c = 0; c < 3; ++c) at = csv.find(',', at) + 1;
+    csv.replace(at, csv.find(',', at) - at, bad);
+    write_text(d / "trace" / "cycles.csv", csv);
+    const RtRun r = run_rt("--can replay:" + (d / "trace").string(), d);
+    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_NE(r.err.find(std::string("cycles.csv:3: time: '") + bad + "' is not a number"), std::string::npos)
+        << r.err;
+    fs::remove_all(d);
+  }
+}
+
 TEST(HilReplay, BadOptionsAreUsageErrors) {
   const fs::path d = temp_dir("options");
   EXPECT_EQ(run_rt("--can tcp:1:2", d).status, 2);
@@ -264,11 +320,27 @@ TEST(HilReplay, CanUtilsLog2ascReadsTheTrace) {
   const std::string command = "log2asc -I '" + kLiftStart + "/can.log' -O '" + (d / "trace.asc").string() + "'" +
                               interfaces + " > '" + (d / "log2asc.out").string() + "' 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << read_text(d / "log2asc.out");
-  std::size_t frames = 0;
+  // One header, and the frames' times rising from 0 over the trace's 0.1 s: the trace is on
+  // the epoch clock (a first stamp of 0 s makes log2asc print its header before every frame
+  // and stamp every frame 0).
+  std::size_t frames = 0, headers = 0;
+  double first = -1.0, last = -1.0;
+  bool rising = true;
   std::istringstream in(read_text(d / "trace.asc"));
-  for (std::string l; std::getline(in, l);)
-    if (l.find(" Rx ") != std::string::npos) ++frames;
+  for (std::string l; std::getline(in, l);) {
+    if (l.rfind("date ", 0) == 0) ++headers;
+    if (l.find(" Rx ") == std::string::npos) continue;
+    ++frames;
+    const double t = std::stod(l);
+    if (first < 0.0) first = t;
+    rising = rising && t >= last;
+    last = t;
+  }
   EXPECT_EQ(frames, trace.frames.size());
+  EXPECT_EQ(headers, 1u);
+  EXPECT_TRUE(rising);
+  EXPECT_GT(last - first, 0.09);
+  EXPECT_GE(trace.frames.front().timestamp_ns, 1'000'000'000LL * 1'000'000'000LL);
   fs::remove_all(d);
 }
 

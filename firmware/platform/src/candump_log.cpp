@@ -236,6 +236,13 @@ bool parse_candump_line(std::string_view line, can::Frame& f, std::string& inter
   interface.assign(line.substr(p, name_end - p));
   std::string_view frame = line.substr(name_end + 1);
   while (!frame.empty() && frame.back() == ' ') frame.remove_suffix(1);
+  // can-utils' asc2log and python-can end a line with the frame's direction, " R" (received)
+  // or " T" (transmitted); the frame itself never holds a space.
+  if (frame.size() > 2 && frame[frame.size() - 2] == ' ' &&
+      (frame.back() == 'R' || frame.back() == 'T')) {
+    frame.remove_suffix(2);
+    while (!frame.empty() && frame.back() == ' ') frame.remove_suffix(1);
+  }
   const std::size_t hash = frame.find('#');
   if (!parse_identifier(frame, hash, f, error)) return false;
   std::string_view rest = frame.substr(hash + 1);
@@ -304,6 +311,20 @@ std::string format_candump(const CandumpLog& log) {
     out.push_back('\n');
   }
   return out;
+}
+
+bool on_own_clock(const CandumpLog& log) {
+  return !log.frames.empty() && log.frames.front().timestamp_ns < 1'000'000'000LL * 1'000'000'000LL;
+}
+
+std::int64_t epoch_now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000;
+}
+
+void shift_timestamps(CandumpLog& log, std::int64_t offset_ns) {
+  for (auto& f : log.frames) f.timestamp_ns += offset_ns;
 }
 
 bool write_candump(const std::string& path, const CandumpLog& log, std::string& error) {

@@ -1,6 +1,7 @@
 #include "ergolift/rt/trace.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -27,12 +28,13 @@ std::string number(double v) {
   return buffer;
 }
 
+// A finite decimal number: strtod alone also takes "nan", "inf" and hexadecimal "0x10".
 bool parse_double(const std::string& text, double& v) {
-  if (text.empty()) return false;
+  if (text.empty() || text.find_first_of("xXnNiI") != std::string::npos) return false;
   char* end = nullptr;
   errno = 0;
   v = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno != ERANGE;
+  return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(v);
 }
 
 template <class Int>

@@ -249,6 +249,44 @@ TEST(CandumpLog, CanUtilsLog2ascAcceptsOurLogs) {
   fs::remove_all(dir);
 }
 
+// asc2log and python-can end each line with the direction: " R" received, " T" sent.
+TEST(CandumpLog, ReadsTheDirectionSuffixOfAsc2logAndPythonCan) {
+  platform::CandumpLog plain, suffixed;
+  std::string error;
+  ASSERT_TRUE(platform::parse_candump("(1700000000.000100) can0 181#3700E8030000F401\n"
+                                      "(1700000000.000200) can0 123#R\n"
+                                      "(1700000000.000300) can1 080#\n",
+                                      "plain.log", plain, error)) << error;
+  ASSERT_TRUE(platform::parse_candump("(1700000000.000100) can0 181#3700E8030000F401 R\n"
+                                      "(1700000000.000200) can0 123#R T\n"
+                                      "(1700000000.000300) can1 080# R\n",
+                                      "suffixed.log", suffixed, error)) << error;
+  EXPECT_EQ(platform::format_candump(suffixed), platform::format_candump(plain));
+  EXPECT_FALSE(platform::parse_candump("(1700000000.000100) can0 181#37 X\n", "x.log", suffixed, error));
+  EXPECT_NE(error.find("x.log:1: "), std::string::npos) << error;
+
+  // Both ways through can-utils: our log → log2asc → asc2log → our reader, frame for frame.
+  if (std::system("command -v log2asc > /dev/null 2>&1 && command -v asc2log > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "log2asc or asc2log not found (install the Debian package can-utils)";
+  const fs::path dir = temp_dir();
+  const platform::CandumpLog session = record_session();
+  ASSERT_TRUE(platform::write_candump((dir / "ours.log").string(), session, error)) << error;
+  std::string ifaces;
+  for (const auto& name : session.interfaces) ifaces += " " + name;
+  const std::string command = "cd " + dir.string() + " && log2asc -I ours.log -O x.asc" + ifaces +
+                              " > out.txt 2>&1 && asc2log -I x.asc -O back.log >> out.txt 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(dir / "out.txt");
+  platform::CandumpLog back;
+  ASSERT_TRUE(platform::read_candump((dir / "back.log").string(), back, error)) << error;
+  ASSERT_EQ(back.frames.size(), session.frames.size());
+  for (std::size_t i = 0; i < back.frames.size(); ++i) {
+    EXPECT_EQ(back.frames[i].id, session.frames[i].id) << i;
+    EXPECT_EQ(back.frames[i].length, session.frames[i].length) << i;
+    EXPECT_EQ(back.interfaces[back.frames[i].bus], session.interfaces[session.frames[i].bus]) << i;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(CandumpLog, RandomLinesNeverCrashTheParser) {
   std::mt19937 random(8);
   const std::string alphabet = "()0123456789.ABCDEFabcdef#R_ can\t-xyz";

@@ -6,6 +6,8 @@
 //   (1700000000.123458) can1 181##127000000000000000...  CAN FD: "##", flags nibble, data
 //   (1700000000.123459) can0 123#R                       remote request (optional length digit)
 //   (1700000000.123460) can0 20000040#0000000000000000   error frame (CAN_ERR_FLAG in the id)
+//   (1700000000.123461) can0 181#2700E8030000F401 R      direction suffix (asc2log, python-can:
+//                                                        R received, T transmitted), read and dropped
 //
 // Upper-case hex, seconds with 10 digits (zero-padded), microseconds with 6, interface
 // names right-aligned to the longest one, as candump writes them. The CAN FD flags nibble
@@ -50,6 +52,16 @@ bool parse_candump(std::string_view text, const std::string& path, CandumpLog& l
                    std::string& error);
 // The whole log as text, one line per frame, in order.
 std::string format_candump(const CandumpLog& log);
+// A log on a clock of its own (a simulation's or a replay's, starting at 0) is moved to the
+// epoch when a program writes it as a trace: can-utils' log2asc reads a first stamp of 0 s
+// as "no start yet", prints its header before every frame and stamps every frame 0.
+// True when the first frame is stamped before 2001-09-09 (10^9 s), which no bus saw.
+bool on_own_clock(const CandumpLog& log);
+// The whole seconds of CLOCK_REALTIME now, in nanoseconds.
+std::int64_t epoch_now_ns();
+// Adds offset_ns to every frame's stamp.
+void shift_timestamps(CandumpLog& log, std::int64_t offset_ns);
+
 // Writes through a temporary file and a rename (no partial output on failure).
 bool write_candump(const std::string& path, const CandumpLog& log, std::string& error);
 

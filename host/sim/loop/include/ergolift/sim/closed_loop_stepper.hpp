@@ -79,6 +79,7 @@ class ClosedLoopStepper {
     lo.drives = opt.drives;
     lo.sensors = opt.sensors;
     lo.trace_dir = opt.trace_dir;
+    lo.trace_epoch_s = opt.trace_epoch_s;
     lo.references_joints.assign(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
     lo.references = postures;
     lo.safety = safety;

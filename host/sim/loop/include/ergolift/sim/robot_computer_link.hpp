@@ -37,6 +37,7 @@ struct RobotComputerLinkOptions {
   std::string drives = "memory";  // memory | udp:LOCAL:PEER (the CAN tunnel)
   std::string sensors;            // udp:LOCAL:PEER (with --drives udp)
   std::string trace_dir;          // memory: record a trace into this folder
+  std::int64_t trace_epoch_s = 0; // the trace's start on the epoch clock (s); 0: when written
   std::vector<std::string> references_joints;  // for the trace's references.yaml
   std::vector<Eigen::VectorXd> references;
   safety::SafetyParameters safety;  // memory: the scenario's (config::safety_parameters)
@@ -196,9 +197,18 @@ class RobotComputerLink {
     std::filesystem::create_directories(o_.trace_dir);
     control::ControllerInputs<S> in;
     const auto names = rt::value_names([&](auto f) { rt::visit_sensors<S>(in, f); });
+    // On the epoch clock (platform::on_own_clock), can.log and cycles.csv by the same offset:
+    // the replay's clock is the rows' time since the first feedback frame.
+    platform::CandumpLog log = recording_->log();
+    std::vector<rt::CycleRow> rows = rows_;
+    if (platform::on_own_clock(log)) {
+      const std::int64_t epoch = o_.trace_epoch_s > 0 ? o_.trace_epoch_s * 1'000'000'000 : platform::epoch_now_ns();
+      platform::shift_timestamps(log, epoch);
+      for (auto& r : rows) r.now_ns += epoch;
+    }
     std::string error;
-    if (!platform::write_candump(o_.trace_dir + "/can.log", recording_->log(), error) ||
-        !ergolift::write_file_atomically(o_.trace_dir + "/cycles.csv", rt::format_cycles(names, rows_), error) ||
+    if (!platform::write_candump(o_.trace_dir + "/can.log", log, error) ||
+        !ergolift::write_file_atomically(o_.trace_dir + "/cycles.csv", rt::format_cycles(names, rows), error) ||
         !ergolift::write_file_atomically(o_.trace_dir + "/references.yaml",
                                          scenario::format_references(scenario::robot_references(o_.references_joints, o_.references)), error))
       throw std::runtime_error(error);

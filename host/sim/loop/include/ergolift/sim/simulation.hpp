@@ -126,6 +126,9 @@ struct SimOptions {
   int robot_computer_startup_ms = 60000;  // udp: longest wait for it to start answering
   // With drives memory: record a hardware-in-loop trace (firmware/rt trace.hpp) here.
   std::string trace_dir;
+  // Its start on the epoch clock in seconds (a fixed one records the same bytes every time);
+  // 0: the wall clock's second when it is written.
+  std::int64_t trace_epoch_s = 0;
   // Where to write the robot's reference postures the run uses (a references file that
   // `ergolift-rt run --references` reads), before the run starts; empty: nowhere.
   std::string references_out;
