@@ -1,10 +1,12 @@
 #include "ergolift/planner/run_plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ergolift/gen/paper/scenario.hpp"
@@ -36,7 +38,12 @@ double parse_number(const std::string& option, const std::string& text) {
 // FROM:TO:N (N heights, evenly spaced, both ends included) or a single height.
 std::vector<double> parse_heights(const std::string& text) {
   const auto a = text.find(':');
-  if (a == std::string::npos) return {parse_number("--heights", text)};
+  if (a == std::string::npos) {
+    const double h = parse_number("--heights", text);
+    if (!(h > 0.0))
+      throw ergolift::InputError("--heights: '" + text + "': the box's height must be above the ground");
+    return {h};
+  }
   const auto b = text.find(':', a + 1);
   if (b == std::string::npos)
     throw ergolift::InputError("--heights: '" + text + "' is not FROM:TO:N");
@@ -49,6 +56,11 @@ std::vector<double> parse_heights(const std::string& text) {
     throw ergolift::InputError("--heights: N = '" + n_text + "' is not a count from 1 to 1000");
   if (n == 1 && from != to)
     throw ergolift::InputError("--heights: '" + text + "': one height needs FROM = TO");
+  // The references files the simulator and the robot read rise evenly (references.cpp).
+  if (n > 1 && !(from < to))
+    throw ergolift::InputError("--heights: '" + text + "': FROM must be below TO (the heights rise)");
+  if (!(from > 0.0))
+    throw ergolift::InputError("--heights: '" + text + "': the box's height must be above the ground");
   std::vector<double> h;
   for (long k = 0; k < n; ++k) h.push_back(n == 1 ? from : from + (to - from) * k / (n - 1));
   return h;
@@ -80,6 +92,66 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
+// The last gate before the file: where a posture holds a value that is not finite, which
+// (its name and height); "" when every value is. NaN passes comparisons with a tolerance.
+std::string first_non_finite(const std::vector<Posture>& postures) {
+  for (const Posture& p : postures) {
+    auto at = [&](const std::string& what) {
+      char h[32];
+      std::snprintf(h, sizeof h, "%.4f", p.result.height);
+      return "height " + std::string(h) + " m: " + what + " is not finite";
+    };
+    if (!std::isfinite(p.result.cost)) return at("the cost");
+    if (!std::isfinite(p.result.residual.value)) return at("the residual");
+    if (!p.X_IB_robot.matrix().allFinite()) return at("the robot's base pose");
+    if (!p.X_IB_human.matrix().allFinite()) return at("the person's base pose");
+    if (!p.X_box.matrix().allFinite()) return at("the box's pose");
+    const std::pair<const char*, const std::vector<double>*> lists[] = {
+        {"s_robot", &p.s_robot}, {"s_human", &p.s_human}, {"tau_robot", &p.tau_robot}, {"tau_human", &p.tau_human}};
+    for (const auto& [name, values] : lists)
+      for (std::size_t j = 0; j < values->size(); ++j)
+        if (!std::isfinite((*values)[j])) return at(std::string(name) + "[" + std::to_string(j) + "]");
+    for (std::size_t k = 0; k < p.wrench.size(); ++k)
+      if (!p.wrench[k].allFinite()) return at("wrench " + std::to_string(k));
+  }
+  return "";
+}
+
+// The kernels are compiled from one scenario: a file whose agents drive other joints or
+// whose contacts name frames the kernels do not have would be planned with the compiled ones,
+// without a word. Names and order must agree.
+template <class Model>
+void check_agent(const scenario::Scenario& s, const char* agent) {
+  const scenario::AgentSpec* a = s.find_agent(agent);
+  if (!a) throw ergolift::InputError(s.path + ": agents." + agent + ": missing, and this program's kernels have it");
+  const std::string field = s.path + ": agents." + agent + ".driven_joints";
+  if (a->driven_joints.size() != Model::joint_names.size())
+    throw ergolift::InputError(field + ": " + std::to_string(a->driven_joints.size()) + " joints where this program's kernels have " +
+                               std::to_string(Model::joint_names.size()));
+  for (std::size_t j = 0; j < a->driven_joints.size(); ++j)
+    if (a->driven_joints[j] != Model::joint_names[j])
+      throw ergolift::InputError(field + "[" + std::to_string(j) + "]: '" + a->driven_joints[j] +
+                                 "' where this program's kernels have '" + std::string(Model::joint_names[j]) + "'");
+  for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+    const scenario::Contact& k = s.contacts[c];
+    auto known = [](const std::string& frame) {
+      return std::find(Model::frame_names.begin(), Model::frame_names.end(), frame) != Model::frame_names.end();
+    };
+    if (k.agent == agent && !known(k.frame))
+      throw ergolift::InputError(s.path + ": contacts[" + std::to_string(c) + "].frame: '" + k.frame +
+                                 "' is not a frame of this program's " + agent + " kernels");
+    if (k.other_agent == agent && !known(k.other_frame))
+      throw ergolift::InputError(s.path + ": contacts[" + std::to_string(c) + "].other_frame: '" + k.other_frame +
+                                 "' is not a frame of this program's " + agent + " kernels");
+  }
+}
+
+void check_matches_kernels(const scenario::Scenario& s) {
+  check_agent<Kernels::Robot>(s, "robot");
+  check_agent<Kernels::Human>(s, "human");
+  check_agent<Kernels::Object>(s, "object");
+}
+
 std::string json_string(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -107,6 +179,7 @@ int run_plan(int argc, char** argv) {
       throw ergolift::InputError(o.scenario + ": name: '" + scenario.name +
                                 "' where this program's kernels are for '" +
                                 std::string(Kernels::name) + "'");
+    check_matches_kernels(scenario);
     if (o.heights.empty()) {
       heights = scenario.parameters.at("reference_heights");
       if (heights.empty())
@@ -142,6 +215,10 @@ int run_plan(int argc, char** argv) {
     if (!last.feasible) {
       std::cerr << "ergolift plan: " << o.scenario << ": " << last.message
                 << "; no references written\n";
+      return 1;
+    }
+    if (const std::string bad = first_non_finite(postures); !bad.empty()) {
+      std::cerr << "ergolift plan: " << o.scenario << ": " << bad << "; no references written\n";
       return 1;
     }
     write_references<Kernels>(o.out, o.scenario, planner.settings(), postures);

@@ -6,8 +6,11 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "ergolift/control/contact_cone.hpp"
@@ -282,7 +285,7 @@ TEST(PlannerPaper, OptimisesThePersonsTorques) {
     constexpr int ixH = PosturePlanner<Paper>::ixH;
     using J = Paper::Human::Joint;
     auto human = [&](J j) -> double& { return x(ixH + 6 + static_cast<int>(j)); };
-    for (int j = 0; j < Paper::Human::n_joints; ++j) x(ixH + 6 + j) = 0.0;
+    x.segment<Paper::Human::n_joints>(ixH + 6).setZero();
     for (J j : {J::l_hip_pitch, J::r_hip_pitch}) human(j) = 0.9;
     human(J::lumbar_pitch) = 0.5;
     human(J::thorax_pitch) = 0.3;
@@ -297,7 +300,9 @@ TEST(PlannerPaper, OptimisesThePersonsTorques) {
     const std::size_t k = static_cast<std::size_t>(&p - s.postures.data());
     const planner::PostureResult start =
         s.planner.feasible_point(h, k ? s.postures[k - 1].result.x : s.planner.nominal_start());
-    if (start.feasible) EXPECT_LT(p.result.cost, start.cost) << "height " << h;
+    if (start.feasible) {
+      EXPECT_LT(p.result.cost, start.cost) << "height " << h;
+    }
     std::printf("height %.3f m: |tau_human| optimum %.2f, stoop %.2f, alone %.2f N m; cost optimum "
                 "%.1f, feasible start %.1f\n",
                 h, p.result.torque_norm_human, stoop.torque_norm_human,
@@ -414,11 +419,48 @@ TEST(PlanCommand, InfeasibleHeightLeavesNoFile) {
   EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
 }
 
+// A scenario file that is not the one the kernels were made from is refused by name.
+TEST(PlanCommand, AScenarioOtherThanTheKernelsIsRefused) {
+  const auto dir = std::filesystem::temp_directory_path() / "ergolift_plan_other_scenario";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(kPaper);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  for (std::size_t at; (at = yaml.find("urdf: ../")) != std::string::npos;)
+    yaml.replace(at, 9, "urdf: " + std::string(ERGOLIFT_SOURCE_DIR) + "/models/");
+  const std::string other = (dir / "paper.yaml").string(), out = (dir / "refs.yaml").string();
+  for (const auto& [from, to, mention] :
+       {std::tuple<std::string, std::string, std::string>{"[torso_roll,", "[torso_rol,",
+                                                          "agents.robot.driven_joints[0]: 'torso_rol'"},
+        std::tuple<std::string, std::string, std::string>{"torso_roll, torso_yaw,", "torso_yaw,",
+                                                          "agents.robot.driven_joints: 21 joints"}}) {
+    std::string changed = yaml;
+    changed.replace(changed.find(from), from.size(), to);
+    std::ofstream(other) << changed;
+    std::vector<std::string> args = {"plan", "--scenario", other, "--heights", "0.5", "--out", out};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(planner::run_plan(static_cast<int>(argv.size()), argv.data()), 2);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find(mention), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(PlanCommand, BadArgumentsNameTheOption) {
   for (std::vector<std::string> args :
        {std::vector<std::string>{"plan", "--heights", "0.3:x:3", "--out", "/tmp/never.yaml"},
         std::vector<std::string>{"plan", "--heights", "0.3:0.5:0", "--out", "/tmp/never.yaml"},
         std::vector<std::string>{"plan", "--heights", "0.3:0.5:3"},
+        // Files the simulator would refuse: falling or equal heights, a box below the ground.
+        std::vector<std::string>{"plan", "--heights", "0.75:0.35:10", "--out", "/tmp/never.yaml"},
+        std::vector<std::string>{"plan", "--heights", "0.35:0.35:5", "--out", "/tmp/never.yaml"},
+        std::vector<std::string>{"plan", "--heights", "-0.1", "--out", "/tmp/never.yaml"},
+        std::vector<std::string>{"plan", "--heights", "0:0.5:3", "--out", "/tmp/never.yaml"},
         std::vector<std::string>{"plan", "--bogus"}}) {
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());

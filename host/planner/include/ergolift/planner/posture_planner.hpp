@@ -13,6 +13,7 @@
 //   residual_check.hpp   every constraint checked in SI units
 #include <Eigen/Core>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -76,7 +77,8 @@ class PosturePlanner {
     const bool ok = SolveStages<S>{problem_, reduced_, anchored_, full_}.run(x, r.stage);
     r.x = x;
     finish(r);
-    r.feasible = ok && r.residual.value <= settings().tolerance;
+    // NaN passes no comparison, so it must be named: a NaN cost or residual is no posture.
+    r.feasible = ok && std::isfinite(r.cost) && r.residual.value <= settings().tolerance;
     if (!r.feasible) {
       std::ostringstream m;
       m << "height " << height << " m: infeasible: " << r.residual.constraint << " violated by "
@@ -104,7 +106,7 @@ class PosturePlanner {
     project(problem_, x0);
     r.x = x0;
     finish(r);
-    r.feasible = r.residual.value <= settings().tolerance;
+    r.feasible = std::isfinite(r.cost) && r.residual.value <= settings().tolerance;
     if (!r.feasible) r.message = "no feasible point found: " + r.residual.constraint;
     r.evaluations = problem_.evaluations();
     return r;
