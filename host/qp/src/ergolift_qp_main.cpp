@@ -79,6 +79,9 @@ int main(int argc, char** argv) {
   std::printf("file        %s\n", path.c_str());
   std::printf("sizes       n %d  n_eq %d  n_ineq %d\n", n, n_eq, n_ineq);
   std::printf("status      %s (%d)\n", ergolift::qp::to_string(status), static_cast<int>(status));
+  if (status == ergolift::qp::QpStatus::invalid_input)
+    std::fprintf(stderr, "%s: invalid input: %s\n", path.c_str(),
+                 ergolift::qp_file::invalid_input_reason(problem).c_str());
   std::printf("objective   %.17g\n", result.objective);
   std::printf("iterations  %d\n", result.iterations);
   std::printf("kkt         stationarity %.3e  primal %.3e  dual %.3e  complementarity %.3e\n",

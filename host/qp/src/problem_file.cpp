@@ -2,6 +2,7 @@
 
 #include "ergolift/scenario/atomic_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
@@ -183,6 +184,17 @@ bool parse_problem(const std::string& text, const std::string& name, DynamicProb
   ok = ok && parser.keyword("sizes") && parser.integer("n (variables)", n) &&
        parser.integer("n_eq (equalities)", n_eq) && parser.integer("n_ineq (inequality rows)", n_ineq);
   if (ok && n == 0) ok = parser.fail_last("expected at least one variable", "0");
+  // The sizes must fit the text before anything is allocated for them: every number takes at
+  // least two characters (a digit and a separator). "sizes 1000000 1 1" would ask for 8 TB.
+  if (ok) {
+    const long long N = n, E = n_eq, I = n_ineq;
+    const long long numbers = N * N + N + E * N + E + I * N + 2 * I + 2 * N;
+    const long long room = static_cast<long long>(text.size() / 2) + 1;
+    if (numbers > room)
+      ok = parser.fail_last("expected sizes whose " + std::to_string(numbers) +
+                                " numbers fit in the file (room for at most " + std::to_string(room) + ")",
+                            std::to_string(n) + " " + std::to_string(n_eq) + " " + std::to_string(n_ineq));
+  }
   if (ok) problem.resize(n, n_eq, n_ineq);
   ok = ok && parser.matrix("H", problem.H) && parser.matrix("g", problem.g) &&
        parser.matrix("A_eq", problem.A_eq) && parser.matrix("b_eq", problem.b_eq) &&
@@ -202,6 +214,58 @@ bool read_problem(const std::string& path, DynamicProblem& problem, std::string&
   std::ostringstream contents;
   contents << in.rdbuf();
   return parse_problem(contents.str(), path, problem, error);
+}
+
+namespace {
+
+std::string entry(const char* name, Eigen::Index i, Eigen::Index j = -1) {
+  return std::string(name) + "(" + std::to_string(i) + (j >= 0 ? ", " + std::to_string(j) : "") + ")";
+}
+
+std::string value(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+template <typename M>
+std::string first_non_finite(const char* name, const M& m) {
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (!std::isfinite(m(i, j))) return (m.cols() == 1 ? entry(name, i) : entry(name, i, j)) + " is " + value(m(i, j));
+  return "";
+}
+
+template <typename V>
+std::string bounds_problem(const char* lo_name, const V& lo, const char* hi_name, const V& hi) {
+  for (Eigen::Index i = 0; i < lo.size(); ++i) {
+    if (std::isnan(lo(i))) return entry(lo_name, i) + " is nan";
+    if (std::isnan(hi(i))) return entry(hi_name, i) + " is nan";
+    if (lo(i) == INFINITY) return entry(lo_name, i) + " is +inf (a lower bound no x meets)";
+    if (hi(i) == -INFINITY) return entry(hi_name, i) + " is -inf (an upper bound no x meets)";
+    if (lo(i) > hi(i))
+      return entry(lo_name, i) + " = " + value(lo(i)) + " is above " + entry(hi_name, i) + " = " + value(hi(i));
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string invalid_input_reason(const DynamicProblem& p) {
+  for (const std::string& why : {first_non_finite("H", p.H), first_non_finite("g", p.g),
+                                 first_non_finite("A_eq", p.A_eq), first_non_finite("b_eq", p.b_eq),
+                                 first_non_finite("A", p.A), bounds_problem("l", p.l, "u", p.u),
+                                 bounds_problem("lx", p.lx, "ux", p.ux)})
+    if (!why.empty()) return why;
+  // The solver's tolerance: 1e-12 of the largest diagonal entry (at least 1e-12).
+  const double largest = p.H.rows() > 0 ? p.H.diagonal().cwiseAbs().maxCoeff() : 0.0;
+  const double tolerance = 1e-12 * std::max(1.0, largest);
+  for (Eigen::Index j = 0; j < p.H.cols(); ++j)
+    for (Eigen::Index i = j + 1; i < p.H.rows(); ++i)
+      if (!(std::abs(p.H(i, j) - p.H(j, i)) <= tolerance))
+        return "H is not symmetric: " + entry("H", i, j) + " = " + value(p.H(i, j)) + " but " + entry("H", j, i) +
+               " = " + value(p.H(j, i));
+  return "H is not positive definite on the null space of A_eq";
 }
 
 std::string format_problem(const DynamicProblem& p) {

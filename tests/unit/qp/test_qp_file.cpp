@@ -113,6 +113,42 @@ TEST(QpFile, ErrorsNameFileLineAndValue) {
   EXPECT_EQ(parse_error(truncated), "bad.qp:18: expected 'lx', got 'end of file'");
 }
 
+// Sizes are checked against the text before anything is allocated for them.
+TEST(QpFile, SizesTheFileCannotHoldAreRefusedBeforeAllocating) {
+  const std::string error = parse_error("ergolift-qp-problem 1\nsizes 1000000 1 1\nH\n1\n");
+  EXPECT_EQ(error.rfind("bad.qp:2: expected sizes whose 1000005000003 numbers fit in the file", 0), 0u) << error;
+  EXPECT_NE(error.find("got '1000000 1 1'"), std::string::npos) << error;
+}
+
+// What the solver refuses as invalid_input, in words naming the entry.
+TEST(QpFile, InvalidInputIsExplainedEntryByEntry) {
+  DynamicProblem base;
+  std::string error;
+  ASSERT_TRUE(ergolift::qp_file::parse_problem(kValid, "ok.qp", base, error)) << error;
+  ergolift::qp::DenseQpSolver<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic> solver(2, 1, 1);
+  ergolift::qp::Result<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic> result;
+  result.resize(2, 1, 1);
+  struct Case {
+    void (*edit)(DynamicProblem&);
+    const char* reason;
+  };
+  const Case cases[] = {
+      {[](DynamicProblem& p) { p.H(0, 1) = std::numeric_limits<double>::quiet_NaN(); }, "H(0, 1) is nan"},
+      {[](DynamicProblem& p) { p.g(1) = std::numeric_limits<double>::infinity(); }, "g(1) is inf"},
+      {[](DynamicProblem& p) { p.H(0, 1) = 0.5; }, "H is not symmetric: H(1, 0) = 0 but H(0, 1) = 0.5"},
+      {[](DynamicProblem& p) { p.l(0) = 2.0; }, "l(0) = 2 is above u(0) = 0.5"},
+      {[](DynamicProblem& p) { p.lx(1) = std::numeric_limits<double>::infinity(); }, "lx(1) is +inf"},
+      {[](DynamicProblem& p) { p.H(1, 1) = -1.0; }, "H is not positive definite on the null space of A_eq"},
+  };
+  for (const Case& c : cases) {
+    DynamicProblem p = base;
+    c.edit(p);
+    EXPECT_EQ(solver.solve(p, result), ergolift::qp::QpStatus::invalid_input) << c.reason;
+    EXPECT_EQ(ergolift::qp_file::invalid_input_reason(p).rfind(c.reason, 0), 0u)
+        << ergolift::qp_file::invalid_input_reason(p);
+  }
+}
+
 TEST(QpFile, MissingFile) {
   DynamicProblem p;
   std::string error;

@@ -22,6 +22,12 @@ bool parse_problem(const std::string& text, const std::string& name, DynamicProb
 // Reads the file at `path`; errors as parse_problem (or "path: cannot open").
 bool read_problem(const std::string& path, DynamicProblem& problem, std::string& error);
 
+// Why the solver refuses `problem` as invalid_input (dense_qp_solver.hpp's requirements), in
+// words naming the first offending entry: "H(2, 3) is nan", "l(4) = 2 is above u(4) = 1",
+// "H is not symmetric: H(0, 1) = 1 but H(1, 0) = 2". The last requirement, H positive
+// definite on the null space of A_eq, is named when every other one holds.
+std::string invalid_input_reason(const DynamicProblem& problem);
+
 // The text of `problem` in the file format (17 significant digits: reads back exactly).
 std::string format_problem(const DynamicProblem& problem);
 
