@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <signal.h>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -50,7 +51,10 @@ struct Arguments {
   unsigned seed = 1;
   std::vector<perception::DropOut> dropouts;
   std::string write_recording;
+  double max_gap = 1.0;  // s: a longer pause between a file's frames is skipped, not slept
 };
+
+constexpr long kMaxFrames = 360000;
 
 double positive(const std::string& option, const std::string& value) {
   char* end = nullptr;
@@ -58,6 +62,17 @@ double positive(const std::string& option, const std::string& value) {
   if (end == value.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0)
     throw InputError("ergolift stream: " + option + ": '" + value + "' is not a positive number");
   return v;
+}
+
+// A whole number from 1 to `max`: "0.5" or "1e20" is no count and no seed.
+long whole(const std::string& option, const std::string& value, long max) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(value.c_str(), &end, 10);
+  if (end == value.c_str() || *end != '\0' || errno == ERANGE || v < 1 || v > max)
+    throw InputError("ergolift stream: " + option + ": '" + value + "' is not a whole number from 1 to " +
+                     std::to_string(max));
+  return static_cast<long>(v);
 }
 
 Arguments parse(int argc, char** argv) {
@@ -70,7 +85,7 @@ Arguments parse(int argc, char** argv) {
     };
     if (o == "--input") a.input = value();
     else if (o == "--rate") a.rate = positive(o, value());
-    else if (o == "--count") a.count = static_cast<long>(positive(o, value()));
+    else if (o == "--count") a.count = whole(o, value(), 1000000000L);
     else if (o == "--duration") {
       a.duration = positive(o, value());
       a.duration_set = true;
@@ -79,22 +94,28 @@ Arguments parse(int argc, char** argv) {
       a.idle_timeout = positive(o, value());
       a.idle_timeout_set = true;
     }
-    else if (o == "--wait-readers") a.wait_readers = static_cast<int>(positive(o, value()));
+    else if (o == "--wait-readers") a.wait_readers = static_cast<int>(whole(o, value(), 1000));
     else if (o == "--wait-timeout") a.wait_timeout = positive(o, value());
     else if (o == "--quiet") a.quiet = true;
     else if (o == "--loop-only") a.ros_topics = false;
     else if (o == "--noise") a.noise = true;
-    else if (o == "--seed") a.seed = static_cast<unsigned>(positive(o, value()));
+    else if (o == "--seed") a.seed = static_cast<unsigned>(whole(o, value(), 4294967295L));
     else if (o == "--dropout") {
       const std::string v = value();
       const auto comma = v.find(',');
       if (comma == std::string::npos) throw InputError("ergolift stream: --dropout: '" + v + "' is not START,DURATION");
       a.dropouts.push_back({positive(o + " start", v.substr(0, comma)), positive(o + " duration", v.substr(comma + 1)), -1});
     }
+    else if (o == "--max-gap") a.max_gap = positive(o, value());
     else if (o == "--write-recording") a.write_recording = value();
     else throw InputError("ergolift stream: unknown option '" + o + "'");
   }
   if (a.input.empty()) throw InputError("ergolift stream: --input FILE|mvnx:FILE|synthetic|dds is required");
+  // The synthetic person is made whole before streaming: its length bounds the memory.
+  const double rate = a.rate > 0.0 ? a.rate : 100.0;
+  if (a.input == "synthetic" && (a.count > 0 ? a.count : a.duration * rate) > kMaxFrames)
+    throw InputError("ergolift stream: --input synthetic: " + std::to_string(a.count > 0 ? a.count : a.duration * rate) +
+                     " frames is beyond " + std::to_string(kMaxFrames) + " (one hour at 100 Hz)");
   if ((a.noise || !a.dropouts.empty()) && a.input != "synthetic")
     throw InputError("ergolift stream: --noise and --dropout apply to --input synthetic only");
   if (a.input == "dds") {
@@ -243,7 +264,7 @@ int run_dds(const Arguments& a) {
   bool started = false, stamps_realtime = false;
   const char* stop_reason = "stopped";
   msg::HumanState state;
-  std::uint64_t sequence = 0, frames = 0, write_failures = 0, skipped = 0, restarts = 0;
+  std::uint64_t sequence = 0, frames = 0, write_failures = 0, skipped = 0, restarts = 0, implausible = 0;
   LatencyHistogram from_write, from_stamp;
   AssembledFrame f;
   for (;;) {
@@ -281,6 +302,10 @@ int run_dds(const Arguments& a) {
       ++skipped;
       continue;
     }
+    if (msg::check(state) != msg::HumanStateCheck::ok) {
+      ++implausible;
+      continue;
+    }
     state.sequence_number = ++sequence;
     if (!publisher.publish(state)) ++write_failures;
     from_write.add(state.publish_stamp_ns - f.last_write_ns);
@@ -297,6 +322,7 @@ int run_dds(const Arguments& a) {
     if (st.no_orientation) std::fprintf(stderr, ", %llu IMU samples without orientation", static_cast<unsigned long long>(st.no_orientation));
     if (restarts) std::fprintf(stderr, ", %llu publisher restarts", static_cast<unsigned long long>(restarts));
     if (write_failures) std::fprintf(stderr, ", %llu writes failed", static_cast<unsigned long long>(write_failures));
+    if (implausible) std::fprintf(stderr, ", %llu implausible samples not sent", static_cast<unsigned long long>(implausible));
     std::fprintf(stderr, "\n");
     const auto print = [](const char* what, const LatencyHistogram& h) {
       if (h.count() == 0) return;
@@ -308,13 +334,48 @@ int run_dds(const Arguments& a) {
     const auto& d = estimator->diagnostics();
     if (d.total() > 0) std::fprintf(stderr, "%s", d.summary().c_str());
   }
-  return write_failures ? 1 : 0;
+  return write_failures || implausible ? 1 : 0;
+}
+
+// The shoes' readings within what a force-torque shoe under a person can measure (the bounds
+// every published sample must meet, msg/human_state.hpp): a reading of 10^6 N is a broken
+// file or sensor, refused with its line before anything is sent.
+void check_shoe_readings(const perception::Recording& rec, const std::string& source) {
+  const msg::HumanStateBounds bounds;
+  for (const auto& f : rec.frames)
+    for (std::size_t k = 0; k < f.shoes.size(); ++k) {
+      if (!f.shoes[k].valid) continue;
+      for (const auto* w : {&f.shoes[k].wrench_front, &f.shoes[k].wrench_rear})
+        for (int i = 0; i < 6; ++i)
+          if (!(std::abs((*w)(i)) <= (i < 3 ? bounds.max_force : bounds.max_torque))) {
+            char value[64];
+            std::snprintf(value, sizeof value, "%g %s beyond %g", (*w)(i), i < 3 ? "N" : "N m",
+                          i < 3 ? bounds.max_force : bounds.max_torque);
+            throw InputError("ergolift stream: " + source + ":" + std::to_string(f.source_line) + ": shoe '" +
+                             (k < rec.shoes.size() ? rec.shoes[k].name : std::to_string(k)) + "' " +
+                             (w == &f.shoes[k].wrench_front ? "front" : "rear") + " wrench[" + std::to_string(i) +
+                             "] = " + value);
+          }
+    }
+}
+
+// The recording's frame period: the median of its frame intervals, which one pause does
+// not move (their mean would: one pause of 10^6 s makes it hours); `fallback` for fewer
+// than two frames.
+double median_interval(const perception::Recording& rec, double fallback) {
+  std::vector<double> dt;
+  for (std::size_t i = 1; i < rec.frames.size(); ++i)
+    if (rec.frames[i].t > rec.frames[i - 1].t) dt.push_back(rec.frames[i].t - rec.frames[i - 1].t);
+  if (dt.empty()) return fallback;
+  std::nth_element(dt.begin(), dt.begin() + dt.size() / 2, dt.end());
+  return dt[dt.size() / 2];
 }
 
 int run(const Arguments& a) {
   if (a.input == "dds") return run_dds(a);
   perception::Recording rec = load(a);
   const std::string source = a.input;
+  check_shoe_readings(rec, source);
   if (!a.write_recording.empty()) {
     perception::write_recording(a.write_recording, rec);
     if (!a.quiet) std::fprintf(stderr, "ergolift stream: wrote %zu frames to %s\n", rec.frames.size(), a.write_recording.c_str());
@@ -322,25 +383,36 @@ int run(const Arguments& a) {
   }
   auto estimator = std::make_unique<perception::HumanEstimator<Human>>(rec, perception::HumanEstimatorSettings{}, source);
 
-  const double period_s = a.rate > 0.0 ? 1.0 / a.rate
-                         : rec.frames.size() > 1 ? (rec.frames.back().t - rec.frames.front().t) / (rec.frames.size() - 1)
-                                                 : 0.01;
+  const double period_s = a.rate > 0.0 ? 1.0 / a.rate : median_interval(rec, 0.01);
   HumanStatePublisher publisher(publisher_options(a, period_s));
   if (!wait_for_state_readers(a, publisher)) return 1;
 
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   msg::HumanState state;
-  std::uint64_t sequence = 0, write_failures = 0;
+  std::uint64_t sequence = 0, write_failures = 0, gaps = 0, implausible = 0;
   double t0 = rec.frames.empty() ? 0.0 : rec.frames.front().t;
+  double previous_t = t0;
   for (auto& frame : rec.frames) {
     if (a.count > 0 && static_cast<long>(sequence) >= a.count) break;
+    // A pause in the file longer than --max-gap (a recording stopped and resumed, a bad
+    // stamp) is skipped: the stream goes on one period later instead of sleeping through it.
+    if (frame.t - previous_t > a.max_gap) {
+      t0 += frame.t - previous_t - period_s;
+      ++gaps;
+    }
+    previous_t = frame.t;
     // The frame arrives at its time (or at the rate's next slot) and is estimated and sent at
     // once, as a live suit's frame would be: the state leaves as fresh as it can, and the
     // estimate's compute does not run beside the readers just after a write.
     const double due = a.rate > 0.0 ? static_cast<double>(sequence) / a.rate : frame.t - t0;
     std::this_thread::sleep_until(start + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(due)));
     if (!estimator->step(frame, state)) continue;
+    // The robot refuses an implausible sample (a 10^6 N shoe force); it is not sent at all.
+    if (msg::check(state) != msg::HumanStateCheck::ok) {
+      ++implausible;
+      continue;
+    }
     state.sequence_number = ++sequence;
     if (!publisher.publish(state)) ++write_failures;
   }
@@ -351,9 +423,13 @@ int run(const Arguments& a) {
     std::fprintf(stderr, "ergolift stream: published %llu samples of %zu frames from %s",
                  static_cast<unsigned long long>(sequence), rec.frames.size(), source.c_str());
     if (write_failures) std::fprintf(stderr, ", %llu writes failed", static_cast<unsigned long long>(write_failures));
+    if (gaps) std::fprintf(stderr, ", %llu pauses over %g s skipped", static_cast<unsigned long long>(gaps), a.max_gap);
     std::fprintf(stderr, "\n");
     if (d.total() > 0) std::fprintf(stderr, "%s", d.summary().c_str());
   }
+  if (implausible)
+    std::fprintf(stderr, "ergolift stream: %s: %llu estimated samples beyond the plausibility bounds (msg/human_state.hpp) not sent\n",
+                 source.c_str(), static_cast<unsigned long long>(implausible));
   return write_failures ? 1 : 0;
 }
 
@@ -365,7 +441,8 @@ int run_stream(int argc, char** argv) {
       std::printf(
           "usage: ergolift stream --input FILE|mvnx:FILE|synthetic|dds [--rate HZ] [--count N] "
           "[--duration S] [--noise] [--seed N] [--dropout START,DURATION] [--write-recording FILE] "
-          "[--wait-readers N] [--wait-timeout S] [--idle-timeout S] [--loop-only] [--quiet]\n"
+          "[--wait-readers N] [--wait-timeout S] [--idle-timeout S] [--max-gap S] [--loop-only] [--quiet]\n"
+          "  --max-gap: a pause between a file's frames longer than this (default 1 s) is skipped\n"
           "  --input dds: the suit's sensor_msgs/Imu on rt/suit/<sensor_frame>/imu and the shoes'\n"
           "  geometry_msgs/WrenchStamped on rt/shoes/<ft_frame>/wrench, live (--rate: the suit's rate,\n"
           "  default 100 Hz; --wait-timeout: for the first sample; --idle-timeout: stop after this\n"

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -314,7 +315,37 @@ TEST(StreamCommandLine, PublishesRecordingsAndMvnxFiles) {
   write_mvnx(mvnx, m);
   r = run_stream("--input mvnx:" + mvnx + " --rate 1000 --loop-only");
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("published 50 samples"), std::string::npos) << r.output;
+  // Four segments leave the arms' and legs' rates to the IK: at two frames they leave the
+  // plausible range, and those estimates, which the robot would refuse, are not sent.
+  EXPECT_NE(r.output.find("published 48 samples of 50 frames"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("2 estimated samples beyond the plausibility bounds"), std::string::npos) << r.output;
+
+  // A recording paused for 10^6 s in the middle (a bad stamp): the pause is skipped, not slept
+  // (the estimates just after it are implausible, and dropped: the estimator does not restart).
+  Recording paused = rec;
+  paused.frames[10].imus[0].q_IS = Eigen::Quaterniond::Identity();
+  for (std::size_t i = 25; i < paused.frames.size(); ++i) paused.frames[i].t += 1e6;
+  const std::string paused_file = (dir / "paused.rec").string();
+  write_recording(paused_file, paused);
+  const auto t0 = std::chrono::steady_clock::now();
+  r = run_stream("--input " + paused_file + " --loop-only");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("of 50 frames"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 pauses over 1 s skipped"), std::string::npos) << r.output;
+
+  // A shoe reading 10^6 N: a broken file or sensor, refused with its line before anything is sent.
+  Recording heavy = rec;
+  heavy.frames[10].imus[0].q_IS = Eigen::Quaterniond::Identity();
+  heavy.frames[20].shoes[0].wrench_front(2) = 1e6;
+  const std::string heavy_file = (dir / "heavy.rec").string();
+  write_recording(heavy_file, heavy);
+  r = run_stream("--input " + heavy_file + " --rate 1000 --loop-only");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(heavy_file + ":"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("shoe 'l_shoe' front wrench[2] = 1e+06 N beyond 10000"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_EQ(r.output.find("published"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -412,7 +412,7 @@ TEST(SuitDdsCommandLine, ReportsBadArgumentsInOneLine) {
   EXPECT_EQ(r.output, "ergolift stream: --duration does not apply to --input dds (use --count or --idle-timeout)\n");
   r = run_stream("--input dds --count -1");
   EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(r.output, "ergolift stream: --count: '-1' is not a positive number\n");
+  EXPECT_EQ(r.output, "ergolift stream: --count: '-1' is not a whole number from 1 to 1000000000\n");
   // No suit: exit 1 after the wait, naming a topic it listened to.
   r = run_stream("--input dds --wait-timeout 0.3");
   EXPECT_EQ(r.status, 1);
