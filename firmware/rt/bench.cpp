@@ -52,6 +52,8 @@ Distribution distribution(std::vector<double> v) {
   return {at(0.5), at(0.99), at(0.999), v.back(), sum / v.size()};
 }
 
+constexpr long kMaxTicks = 10'000'000;
+
 struct Options {
   std::string parameters;  // empty: the generated scenario's
   std::string references;
@@ -75,8 +77,9 @@ bool parse(int argc, char** argv, Options& o) {
       const char* v = value();
       char* end = nullptr;
       o.ticks = v ? std::strtol(v, &end, 10) : 0;
-      if (!v || *end != '\0' || o.ticks < 1) {
-        std::cerr << "ergolift-rt bench: --ticks: expected a positive integer, got '"
+      // Six timings of 8 bytes a tick are kept for the distributions: 10^7 ticks are 480 MB.
+      if (!v || *end != '\0' || o.ticks < 1 || o.ticks > kMaxTicks) {
+        std::cerr << "ergolift-rt bench: --ticks: expected an integer from 1 to " << kMaxTicks << ", got '"
                   << (v ? v : "") << "'\n";
         return false;
       }
@@ -93,6 +96,14 @@ bool parse(int argc, char** argv, Options& o) {
 }  // namespace
 
 int run_bench(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::cout << "usage: ergolift-rt bench [--parameters FILE] [--references FILE] [--ticks N] [--json]\n"
+                   "  times the controller's tick on a standing scene (N ticks, default 20000, at most "
+                << kMaxTicks << ")\n"
+                   "  exit status: 0 every tick ok, 1 bad scenario or files, 2 bad arguments, 3 a tick failed\n";
+      return 0;
+    }
   Options o;
   if (!parse(argc, argv, o)) return 2;
   using Controller = control::CollaborativeController<S>;

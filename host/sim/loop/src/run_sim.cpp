@@ -51,7 +51,7 @@ constexpr const char* kUsage =
     "                    [--drives none|memory|udp:LOCAL:PEER [--sensors udp:LOCAL:PEER]\n"
     "                     [--realtime [--human none|state|suit] [--human-rate HZ]]]\n"
     "                    [--base truth|estimate [--imu-noise RAD,RAD_S]] [--box truth|estimate]\n"
-    "                    [--record-trace DIR] [--log-every N] [--no-plots]\n"
+    "                    [--record-trace DIR [--trace-epoch S]] [--log-every N] [--no-plots]\n"
     "                    [--inject FAULT@TIME[,FAULT@TIME...]]\n"
     "  Lifts the box of the paper scenario with the simulated robot (MuJoCo) and a\n"
     "  kinematically driven person; writes DIR/log.csv, DIR/log.mcap (ROS 2 messages),\n"
@@ -82,6 +82,8 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   std::string error;
   if (!ergolift::write_file_atomically(path.string(), text, error)) throw std::runtime_error(error);
 }
+
+constexpr double kMaxDuration = 14400.0;  // s
 
 // The command line, one argument at a time.
 struct Arguments {
@@ -167,6 +169,11 @@ bool read_run_option(Arguments& args, SimOptions& opt) {
   } else if (a == "--duration") {
     opt.duration = args.number(args.value());
     if (!(opt.duration > 0)) throw ergolift::InputError("--duration: must be positive");
+    // Every tick's measures are kept for the report (closed_loop_measures.hpp): four hours of
+    // simulated time at 1 kHz are about a gigabyte.
+    if (opt.duration > kMaxDuration)
+      throw ergolift::InputError("--duration: " + std::string(args.argv[args.i]) + " s is beyond " +
+                                 std::to_string(static_cast<int>(kMaxDuration)) + " s (four hours)");
   } else if (a == "--advancement-gain") {
     opt.advancement_gain = args.number(args.value());
     if (opt.advancement_gain < 0) throw ergolift::InputError("--advancement-gain: must not be negative");
@@ -203,6 +210,12 @@ bool read_run_option(Arguments& args, SimOptions& opt) {
       throw ergolift::InputError("--human-rate: must be between 1 and 1000 Hz");
   } else if (a == "--record-trace") {
     opt.trace_dir = args.value();
+  } else if (a == "--trace-epoch") {
+    const double s = args.number(args.value());
+    if (!(s >= 1e9 && s <= 9e9 && s == std::floor(s)))
+      throw ergolift::InputError("--trace-epoch: '" + std::string(args.argv[args.i]) +
+                                 "' is not a whole number of seconds since 1970 after 2001");
+    opt.trace_epoch_s = static_cast<std::int64_t>(s);
   } else if (a == "--log-every") {
     const double n = args.number(args.value());
     if (!(n >= 1 && n == std::floor(n))) throw ergolift::InputError("--log-every: must be a whole number of ticks, at least 1");
@@ -243,7 +256,7 @@ CommandLine read_command_line(int argc, char** argv) {
 #ifdef ERGOLIFT_DEFAULT_SCENARIO
   cl.opt.scenario = ERGOLIFT_DEFAULT_SCENARIO;
 #endif
-  Arguments args{argc, argv};
+  Arguments args{argc, argv, 0, {}};
   for (args.i = 1; args.i < argc; ++args.i) {
     args.a = argv[args.i];
     const std::string& a = args.a;
