@@ -6,6 +6,7 @@
 // column j is the momentum of subtree j for s_dot_j = 1, the base columns are the subtree
 // inertia of body 0. Moving the moment from B to G: L_G = L_B - (p_G - p_B) x p.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
 
 #include "ergolift/rbd/body_inertias.hpp"
 #include "ergolift/rbd/crba.hpp"
@@ -22,13 +23,16 @@ template <class Model>
   const double m = ws.m_subtree[0];
   const Eigen::Vector3d& h = ws.h_B_subtree[0];
   const Eigen::Vector3d c = h / m;  // p_G - p_B
-  for (int j = 1; j < Model::n_bodies; ++j) {
-    const int col = detail::joint_velocity_index<Model>(j);
-    Eigen::Vector3d linear, angular;
-    detail::subtree_unit_momentum(ws, j, linear, angular);
-    A_G.template block<3, 1>(0, col) = linear;
-    A_G.template block<3, 1>(3, col) = angular - c.cross(linear);
-  }
+  // A fixed agent without joints (nv = 0, a participant that only stands there) has no
+  // column at all, and a 3 × 1 block of a 6 × 0 matrix does not compile.
+  if constexpr (Model::nv > 0)
+    for (int j = 1; j < Model::n_bodies; ++j) {
+      const int col = detail::joint_velocity_index<Model>(j);
+      Eigen::Vector3d linear, angular;
+      detail::subtree_unit_momentum(ws, j, linear, angular);
+      A_G.template block<3, 1>(0, col) = linear;
+      A_G.template block<3, 1>(3, col) = angular - c.cross(linear);
+    }
   if constexpr (Model::floating_base) {
     // Base columns: [m 1, -skew(h); skew(h) - skew(c) m, I_B + skew(c) skew(h)].
     Eigen::Matrix3d Sc;

@@ -3,6 +3,7 @@
 // angular velocity of the frame], inertial coordinates. Only the base columns and the
 // columns of the joints between the base and the frame's body are nonzero.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
 
 #include "ergolift/contract/model.hpp"
 #include "ergolift/rbd/model_traits.hpp"

@@ -5,6 +5,7 @@
 #include <array>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
 
 #include "ergolift/contract/model.hpp"
 #include "ergolift/rbd/model_traits.hpp"

@@ -8,6 +8,7 @@
 //   alpha_0 = 0,  a_0 = -omega x v_B - g.
 // The base rows of h are [f; n_B], the force and moment about the base origin.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
 
 #include "ergolift/rbd/body_inertias.hpp"
 #include "ergolift/contract/model.hpp"
