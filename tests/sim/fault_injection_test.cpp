@@ -98,8 +98,12 @@ void check(const std::string& motion, double at) {
       EXPECT_EQ(reaction->to, c.reaction) << reaction->cause;
       EXPECT_LE((reaction->time - t_fault) / 1e-3, c.max_ticks + 1e-6) << reaction->cause;
     }
-    if (fault.rfind("encoder_spike", 0) == 0) EXPECT_GE(r.encoder_readings_replaced, 1u);
-    if (fault.rfind("can_", 0) == 0) EXPECT_GT(r.can_frames_lost, 0u);
+    if (fault.rfind("encoder_spike", 0) == 0) {
+      EXPECT_GE(r.encoder_readings_replaced, 1u);
+    }
+    if (fault.rfind("can_", 0) == 0) {
+      EXPECT_GT(r.can_frames_lost, 0u);
+    }
   }
 }
 

@@ -180,7 +180,7 @@ TYPED_TEST_P(ControllerTest, TheRobotsNullSpaceRealisesThePosturalTaskWhateverTh
   using S = typename TypeParam::S;
   using Sizes = control::CoupledSizes<S>;
   using Robot = typename S::Robot;
-  constexpr int nv = Robot::nv, nj = Robot::n_joints, nf = Sizes::n_wrench;
+  constexpr int nj = Robot::n_joints, nf = Sizes::n_wrench;
   auto in = this->scene_.inputs;
   std::mt19937 rng(3);
   std::normal_distribution<double> normal;

@@ -22,7 +22,7 @@ namespace ergolift::control::tasks {
 // which products and sums are contracted into FMAs under -march=native, is then that of
 // the same expressions written there (a solve's results do not depend on the split).
 template <class Human, int NC, std::size_t NH, class RowsA, class RowsB>
-[[gnu::always_inline]] void human_momentum(const AgentDynamics<Human, NC>& human, const Vector6d& Ldot_G_measured,
+[[gnu::always_inline]] inline void human_momentum(const AgentDynamics<Human, NC>& human, const Vector6d& Ldot_G_measured,
                     const std::array<int, NH>& contacts, const Eigen::Vector3d& g_I,
                     RowsA&& A_rows, RowsB&& b_rows) noexcept {
   const Eigen::Vector3d p_IG = rbd::center_of_mass<Human>(human.ws);

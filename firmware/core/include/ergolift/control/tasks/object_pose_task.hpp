@@ -33,7 +33,7 @@ struct ObjectPoseErrors {
 // which products and sums are contracted into FMAs under -march=native, is then that of
 // the same expressions written there (a solve's results do not depend on the split).
 template <class Object, int NC, class RowsA, class RowsB>
-[[gnu::always_inline]] ObjectPoseErrors object_pose(const ObjectDynamics<Object, NC>& obj, const Eigen::Matrix3d& R_IO,
+[[gnu::always_inline]] inline ObjectPoseErrors object_pose(const ObjectDynamics<Object, NC>& obj, const Eigen::Matrix3d& R_IO,
                              const Vector6d& nu_O, const Eigen::Vector3d& p_IO_des,
                              const Eigen::Vector3d& v_IO_des, const Eigen::Matrix3d& R_IO_des,
                              const ObjectPoseGains& gains,

@@ -41,7 +41,7 @@ struct RobotMomentumGains {
 // which products and sums are contracted into FMAs under -march=native, is then that of
 // the same expressions written there (a solve's results do not depend on the split).
 template <class Robot, int NC, std::size_t NR, class RowsA, class RowsB>
-[[gnu::always_inline]] Vector6d robot_momentum(AgentDynamics<Robot, NC>& robot, const rbd::Configuration<Robot>& q,
+[[gnu::always_inline]] inline Vector6d robot_momentum(AgentDynamics<Robot, NC>& robot, const rbd::Configuration<Robot>& q,
                         const rbd::Velocity<Robot>& nu, const RobotMomentumReference<Robot>& ref,
                         const RobotMomentumGains& gains, const std::array<int, NR>& contacts,
                         const Eigen::Vector3d& g_I, RowsA&& A_rows, RowsB&& b_rows) noexcept {
