@@ -12,6 +12,9 @@ endif()
 # Tuning for the machine the build runs on. Off for cross builds (toolchains/ turn it off).
 option(ERGOLIFT_NATIVE "Tune for the build machine (-march=native)" ON)
 option(ERGOLIFT_BUILD_TESTS "Build tests and benchmarks" ON)
+# The readers' libFuzzer fuzzers with AddressSanitizer and UndefinedBehaviorSanitizer, in a
+# tree of their own built with clang (.ci/fuzz): every library is instrumented for them.
+option(ERGOLIFT_FUZZ "Build the fuzzers of every reader (clang, libFuzzer)" OFF)
 # Where the third-party reference models live (read-only, never copied into the repository).
 set(ERGOLIFT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH
     "Folder with the reference models used by the validation tests")
@@ -24,6 +27,15 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(ERGOLIFT_NATIVE AND NOT CMAKE_CROSSCOMPILING)
   add_compile_options(-march=native)
+endif()
+
+if(ERGOLIFT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ERGOLIFT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -42,4 +54,6 @@ add_subdirectory(models)
 if(ERGOLIFT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(ERGOLIFT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
