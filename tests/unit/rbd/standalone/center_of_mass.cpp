@@ -1,37 +1,26 @@
-// rbd/center_of_mass.hpp with nothing else but a generated model: it must compile and link alone.
-#include "ergolift/gen/arm/human/model.hpp"
-#include "ergolift/gen/paper/object/model.hpp"
-#include "ergolift/gen/paper/robot/model.hpp"
+// rbd/center_of_mass.hpp with nothing else but the generated models and rbd/types.hpp: it must
+// compile and link alone.
+#include "primed_workspace.hpp"
 #include "ergolift/rbd/center_of_mass.hpp"
 
 namespace ergolift::test {
 namespace {
 
 template <class M>
-double use() {
-  // As forward_kinematics() at a zero configuration with every joint about z would leave it
-  // (that header is not included here).
-  rbd::Workspace<M> ws;
-  for (int b = 0; b < M::n_bodies; ++b) {
-    ws.R_IB[b].setIdentity();
-    ws.p_IB[b].setZero();
-    ws.p_BBb[b].setZero();
-    ws.S_omega[b] = Eigen::Vector3d::UnitZ();
-    ws.S_v[b].setZero();
+struct Use {
+  static double run() {
+    rbd::Workspace<M> ws = primed_workspace<M>();
+    rbd::Configuration<M> q;
+    rbd::Velocity<M> nu = rbd::Velocity<M>::Constant(0.1);
+    (void)q;
+    (void)nu;
+    const auto c = rbd::center_of_mass<M>(ws);
+    return c.sum();
   }
-  rbd::Configuration<M> q;
-  rbd::Velocity<M> nu = rbd::Velocity<M>::Constant(0.1);
-  (void)q;
-  (void)nu;
-  const auto c = rbd::center_of_mass<M>(ws);
-  return c.sum();
-}
+};
 
 }  // namespace
 
-double use_center_of_mass() { 
-  // A floating base with joints, a free body, and a fixed agent with no joints at all (nv = 0).
-  return use<gen::paper::robot::Model>() + use<gen::paper::object::Model>() + use<gen::arm::human::Model>();
-}
+double use_center_of_mass() { return on_every_kind_of_model<Use>(); }
 
 }  // namespace ergolift::test
