@@ -4,23 +4,16 @@
 #include "ergolift/rbd/center_of_mass.hpp"
 
 namespace ergolift::test {
-namespace {
 
 template <class M>
-struct Use {
+struct UseCenterOfMass {
   static double run() {
-    rbd::Workspace<M> ws = primed_workspace<M>();
-    rbd::Configuration<M> q;
-    rbd::Velocity<M> nu = rbd::Velocity<M>::Constant(0.1);
-    (void)q;
-    (void)nu;
-    const auto c = rbd::center_of_mass<M>(ws);
+    Scene<M> s;
+    const auto c = rbd::center_of_mass<M>(s.ws);
     return c.sum();
   }
 };
 
-}  // namespace
-
-double use_center_of_mass() { return on_every_kind_of_model<Use>(); }
+double use_center_of_mass() { return on_every_kind_of_model<UseCenterOfMass>(); }
 
 }  // namespace ergolift::test

@@ -4,23 +4,18 @@
 #include "ergolift/rbd/centroidal.hpp"
 
 namespace ergolift::test {
-namespace {
 
 template <class M>
-struct Use {
+struct UseCentroidal {
   static double run() {
-    rbd::Workspace<M> ws = primed_workspace<M>();
-    rbd::Configuration<M> q;
-    rbd::Velocity<M> nu = rbd::Velocity<M>::Constant(0.1);
-    (void)q;
-    (void)nu;
-    rbd::CentroidalMatrix<M> A; rbd::centroidal_momentum_matrix<M>(ws, A); const auto hG = rbd::centroidal_momentum<M>(ws, nu);
+    Scene<M> s;
+    rbd::CentroidalMatrix<M> A;
+    rbd::centroidal_momentum_matrix<M>(s.ws, A);
+    const auto hG = rbd::centroidal_momentum<M>(s.ws, s.nu);
     return A.sum() + hG.sum();
   }
 };
 
-}  // namespace
-
-double use_centroidal() { return on_every_kind_of_model<Use>(); }
+double use_centroidal() { return on_every_kind_of_model<UseCentroidal>(); }
 
 }  // namespace ergolift::test

@@ -4,23 +4,17 @@
 #include "ergolift/rbd/crba.hpp"
 
 namespace ergolift::test {
-namespace {
 
 template <class M>
-struct Use {
+struct UseCrba {
   static double run() {
-    rbd::Workspace<M> ws = primed_workspace<M>();
-    rbd::Configuration<M> q;
-    rbd::Velocity<M> nu = rbd::Velocity<M>::Constant(0.1);
-    (void)q;
-    (void)nu;
-    rbd::MassMatrix<M> Mq; rbd::mass_matrix<M>(ws, Mq);
+    Scene<M> s;
+    rbd::MassMatrix<M> Mq;
+    rbd::mass_matrix<M>(s.ws, Mq);
     return Mq.sum();
   }
 };
 
-}  // namespace
-
-double use_crba() { return on_every_kind_of_model<Use>(); }
+double use_crba() { return on_every_kind_of_model<UseCrba>(); }
 
 }  // namespace ergolift::test

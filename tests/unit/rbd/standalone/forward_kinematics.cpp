@@ -4,23 +4,16 @@
 #include "ergolift/rbd/forward_kinematics.hpp"
 
 namespace ergolift::test {
-namespace {
 
 template <class M>
-struct Use {
+struct UseForwardKinematics {
   static double run() {
-    rbd::Workspace<M> ws = primed_workspace<M>();
-    rbd::Configuration<M> q;
-    rbd::Velocity<M> nu = rbd::Velocity<M>::Constant(0.1);
-    (void)q;
-    (void)nu;
-    rbd::forward_kinematics<M>(q, ws);
-    return rbd::frame_pose<M>(ws, 0).matrix().sum() + rbd::frame_position<M>(ws, 0).sum();
+    Scene<M> s;
+    rbd::forward_kinematics<M>(s.q, s.ws);
+    return rbd::frame_pose<M>(s.ws, 0).matrix().sum() + rbd::frame_position<M>(s.ws, 0).sum();
   }
 };
 
-}  // namespace
-
-double use_forward_kinematics() { return on_every_kind_of_model<Use>(); }
+double use_forward_kinematics() { return on_every_kind_of_model<UseForwardKinematics>(); }
 
 }  // namespace ergolift::test

@@ -4,23 +4,17 @@
 #include "ergolift/rbd/jacobian.hpp"
 
 namespace ergolift::test {
-namespace {
 
 template <class M>
-struct Use {
+struct UseJacobian {
   static double run() {
-    rbd::Workspace<M> ws = primed_workspace<M>();
-    rbd::Configuration<M> q;
-    rbd::Velocity<M> nu = rbd::Velocity<M>::Constant(0.1);
-    (void)q;
-    (void)nu;
-    rbd::FrameJacobian<M> J; rbd::frame_jacobian<M>(ws, 0, J);
+    Scene<M> s;
+    rbd::FrameJacobian<M> J;
+    rbd::frame_jacobian<M>(s.ws, 0, J);
     return J.sum();
   }
 };
 
-}  // namespace
-
-double use_jacobian() { return on_every_kind_of_model<Use>(); }
+double use_jacobian() { return on_every_kind_of_model<UseJacobian>(); }
 
 }  // namespace ergolift::test

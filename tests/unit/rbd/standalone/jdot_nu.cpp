@@ -4,23 +4,16 @@
 #include "ergolift/rbd/jdot_nu.hpp"
 
 namespace ergolift::test {
-namespace {
 
 template <class M>
-struct Use {
+struct UseJdotNu {
   static double run() {
-    rbd::Workspace<M> ws = primed_workspace<M>();
-    rbd::Configuration<M> q;
-    rbd::Velocity<M> nu = rbd::Velocity<M>::Constant(0.1);
-    (void)q;
-    (void)nu;
-    const auto a = rbd::frame_jdot_nu<M>(ws, nu, 0);
+    Scene<M> s;
+    const auto a = rbd::frame_jdot_nu<M>(s.ws, s.nu, 0);
     return a.sum();
   }
 };
 
-}  // namespace
-
-double use_jdot_nu() { return on_every_kind_of_model<Use>(); }
+double use_jdot_nu() { return on_every_kind_of_model<UseJdotNu>(); }
 
 }  // namespace ergolift::test

@@ -23,6 +23,14 @@ rbd::Workspace<M> primed_workspace() {
   return ws;
 }
 
+// The state every call below starts from.
+template <class M>
+struct Scene {
+  rbd::Workspace<M> ws = primed_workspace<M>();
+  rbd::Configuration<M> q;
+  rbd::Velocity<M> nu = rbd::Velocity<M>::Constant(0.1);
+};
+
 // A floating base with joints, a free body, and a fixed agent with no joints (nv = 0).
 template <template <class> class Use>
 double on_every_kind_of_model() {

@@ -4,23 +4,18 @@
 #include "ergolift/rbd/rnea.hpp"
 
 namespace ergolift::test {
-namespace {
 
 template <class M>
-struct Use {
+struct UseRnea {
   static double run() {
-    rbd::Workspace<M> ws = primed_workspace<M>();
-    rbd::Configuration<M> q;
-    rbd::Velocity<M> nu = rbd::Velocity<M>::Constant(0.1);
-    (void)q;
-    (void)nu;
-    rbd::Velocity<M> h, g; rbd::bias_forces<M>(ws, nu, h); rbd::gravity_torques<M>(ws, g);
+    Scene<M> s;
+    rbd::Velocity<M> h, g;
+    rbd::bias_forces<M>(s.ws, s.nu, h);
+    rbd::gravity_torques<M>(s.ws, g);
     return h.sum() + g.sum();
   }
 };
 
-}  // namespace
-
-double use_rnea() { return on_every_kind_of_model<Use>(); }
+double use_rnea() { return on_every_kind_of_model<UseRnea>(); }
 
 }  // namespace ergolift::test
