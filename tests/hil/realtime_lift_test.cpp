@@ -134,11 +134,13 @@ PipelineRun run_pipeline(double stall_at_s = 0.0, double stall_s = 0.0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   if (!fs::exists(references)) return run;
   // This machine is not real-time: a process descheduled for a few milliseconds overruns
-  // three cycles in a row, which on a robot computer engages safe hold (the default,
-  // supervisor_overrun_ticks 3) and here would only measure the machine. The test asks for
-  // 25 consecutive overruns, so that the pipeline is what it measures.
+  // three cycles in a row, or leaves the drives without the world's feedback for five (seen:
+  // the simulator stalled 3.3 ms and all 22 drives missed 9 cycles), which on a robot
+  // computer engages safe hold (the defaults, supervisor_overrun_ticks 3 and
+  // supervisor_feedback_lost_ticks 5) and here would only measure the machine. The test asks
+  // for 25 consecutive cycles of either, so that the pipeline is what it measures.
   const fs::path parameters = dir / "parameters.yaml";
-  std::ofstream(parameters) << "supervisor_overrun_ticks: 25\n";
+  std::ofstream(parameters) << "supervisor_overrun_ticks: 25\nsupervisor_feedback_lost_ticks: 25\n";
   run.rt = spawn({ERGOLIFT_RT_BIN, "run", "--clock", "realtime", "--can", "udp:" + rt_can + ":" + sim_can,
                   "--sensors", "udp:" + rt_sensors + ":" + sim_sensors, "--human", "dds", "--references",
                   references.string(), "--parameters", parameters.string()},
