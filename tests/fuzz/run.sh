@@ -37,6 +37,8 @@ printf 'ELLS\x01\x01\x01\x00\x07\x00\x00\x00\x00\x00\x00\x00\x40\x42\x0f\x00\x00
 head -c 2048 /dev/zero > "$seeds/fuzz_human_state/zeros"
 printf 'phase,cycle,now_ns,a[0],a[1],b\nhold,0,1000000,1,2,3\nrun,1,2000000,1.5,-2e-3,3\n' > "$seeds/fuzz_cycles_csv/rows.csv"
 
+# Leaks inside third-party libraries, each named with its reason in lsan.supp.
+export LSAN_OPTIONS="suppressions=$source_dir/tests/fuzz/lsan.supp:print_suppressions=0"
 status=0
 for f in "${fuzzers[@]}"; do
   corpus="$build/fuzz/$f"
