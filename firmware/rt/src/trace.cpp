@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "ergolift/can/canopen.hpp"
+#include "ergolift/parse_number.hpp"
 #include "ergolift/can/pdo.hpp"
 
 namespace ergolift::rt {
@@ -26,15 +27,6 @@ std::string number(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.17g", v);
   return buffer;
-}
-
-// A finite decimal number: strtod alone also takes "nan", "inf" and hexadecimal "0x10".
-bool parse_double(const std::string& text, double& v) {
-  if (text.empty() || text.find_first_of("xXnNiI") != std::string::npos) return false;
-  char* end = nullptr;
-  errno = 0;
-  v = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno != ERANGE && std::isfinite(v);
 }
 
 template <class Int>
@@ -93,7 +85,7 @@ bool read_cycles(const std::string& path, const std::vector<std::string>& names,
                   std::to_string(previous_cycle) + " at " + std::to_string(previous_now) + " ns");
     row.values.resize(names.size());
     for (std::size_t i = 0; i < names.size(); ++i)
-      if (!parse_double(cells[i + 3], row.values[i]))
+      if (!parse_finite_number(cells[i + 3], row.values[i]))
         return fail(names[i] + ": '" + cells[i + 3] + "' is not a number");
     previous_cycle = row.cycle;
     previous_now = row.now_ns;
