@@ -100,7 +100,8 @@ int run_bench(int argc, char** argv) {
     if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
       std::cout << "usage: ergolift-rt bench [--parameters FILE] [--references FILE] [--ticks N] [--json]\n"
                    "  times the controller's tick on a standing scene (N ticks, default 20000, at most "
-                << kMaxTicks << ")\n"
+                << kMaxTicks << ");\n"
+                   "  with --references, the robot stands in the file's first posture and follows its postures\n"
                    "  exit status: 0 every tick ok, 1 bad scenario or files, 2 bad arguments, 3 a tick failed\n";
       return 0;
     }
@@ -115,11 +116,19 @@ int run_bench(int argc, char** argv) {
                              : scenario::read_parameters_file(o.parameters, config::generated_parameters<S>());
     const std::string source = o.parameters.empty() ? "(compiled-in parameters)" : o.parameters;
     const auto parameters = config::controller_parameters<S>(set, source, source + ": ");
-    scene = std::make_unique<config::StandingScene<S>>(config::StandingScene<S>::make(
-        parameters, config::find_arm_joints<S, typename S::Robot>(control::Agent::robot), config::find_arm_joints<S, typename S::Human>(control::Agent::human), 0.55));
-    if (!o.references.empty()) {
-      std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
-      config::set_postures(scene->parameters, scenario::read_robot_postures(o.references, names), o.references);
+    const auto human_arms = config::find_arm_joints<S, typename S::Human>(control::Agent::human);
+    if (o.references.empty()) {
+      scene = std::make_unique<config::StandingScene<S>>(config::StandingScene<S>::make(
+          parameters, config::find_arm_joints<S, typename S::Robot>(control::Agent::robot), human_arms, 0.55));
+    } else {
+      // The robot stands in the file's first posture, where its references start: any other
+      // posture would ask the postural task for a jump no QP can follow.
+      const std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
+      const std::vector<Eigen::VectorXd> postures = scenario::read_robot_postures(o.references, names, S::name);
+      auto with_postures = parameters;
+      config::set_postures(with_postures, postures, o.references);
+      scene = std::make_unique<config::StandingScene<S>>(
+          config::StandingScene<S>::at_posture(with_postures, with_postures.postures[0], human_arms));
     }
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

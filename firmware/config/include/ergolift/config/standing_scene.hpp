@@ -202,10 +202,44 @@ struct StandingScene {
   static StandingScene make(const control::ControllerParameters<S>& parameters,
                             const ArmJoints& robot_arms, const ArmJoints& human_arms,
                             double box_height, double robot_elbow_margin = 0.0) {
+    const rbd::Configuration<Robot> q_robot =
+        reach<Robot>(robot_arms, control::Agent::robot, 0.25, box_height, robot_elbow_margin);
+    StandingScene scene = around(parameters, q_robot, human_arms, box_height);
+    set_postures(scene.parameters, {scene.inputs.q_robot.s}, "(standing scene)");
+    return scene;
+  }
+
+  // The scene around a robot posture given whole (the first of a references file's): the
+  // box at the robot's hands and the person reaching for it there. `parameters`, with their
+  // reference postures, are kept as they are.
+  static StandingScene at_posture(const control::ControllerParameters<S>& parameters,
+                                  const Eigen::Matrix<double, Robot::n_joints, 1>& s_robot,
+                                  const ArmJoints& human_arms) {
+    rbd::Configuration<Robot> q_robot;
+    q_robot.s = s_robot;
+    const rbd::Configuration<Robot> placed = place<Robot>(q_robot, 0.0, control::Agent::robot, {-0.3, 0.0});
+    rbd::Workspace<Robot> ws;
+    rbd::forward_kinematics<Robot>(placed, ws);
+    double hands_z = 0.0;
+    int n = 0;
+    for (const auto& c : S::contacts)
+      if (c.agent == control::Agent::robot && c.kind == control::ContactKind::grasp) {
+        hands_z += rbd::frame_pose<Robot>(ws, c.frame).translation().z();
+        ++n;
+      }
+    return around(parameters, q_robot, human_arms, hands_z / n);
+  }
+
+ private:
+  // The robot in posture `q_robot` (its base placed here), the box at its hands, the person
+  // with their hands at `human_hands_height` above their soles, all at rest.
+  static StandingScene around(const control::ControllerParameters<S>& parameters,
+                              rbd::Configuration<Robot> q_robot, const ArmJoints& human_arms,
+                              double human_hands_height) {
     StandingScene scene;
     auto& in = scene.inputs;
-    in.q_robot = reach<Robot>(robot_arms, control::Agent::robot, 0.25, box_height, robot_elbow_margin);
-    in.q_human = reach<Human>(human_arms, control::Agent::human, 0.35, box_height);
+    in.q_robot = q_robot;
+    in.q_human = reach<Human>(human_arms, control::Agent::human, 0.35, human_hands_height);
     // The box sits at the robot's hands: its robot handles' midpoint there.
     in.q_robot = place<Robot>(in.q_robot, 0.0, control::Agent::robot, {-0.3, 0.0});
     rbd::Workspace<Robot> ws_r;
@@ -240,11 +274,11 @@ struct StandingScene {
       if (c.agent == control::Agent::human && c.kind == control::ContactKind::foot)
         in.shoe_wrenches(6 * shoe++ + 2) = Human::total_mass * -Human::gravity[2] / feet;
     scene.parameters = parameters;
-    set_postures(scene.parameters, {in.q_robot.s}, "(standing scene)");
     scene.rest = in;
     return scene;
   }
 
+ public:
   static StandingScene make(const scenario::Scenario& scenario, const ArmJoints& robot_arms,
                             const ArmJoints& human_arms, double box_height,
                             double robot_elbow_margin = 0.0) {
