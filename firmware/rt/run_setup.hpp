@@ -125,7 +125,7 @@ inline bool configure(const Options& o, const std::string& references, Computer&
     const std::string source = o.parameters.empty() ? "(compiled-in parameters)" : o.parameters;
     auto parameters = config::controller_parameters<S>(set, source, source + ": ");
     std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
-    config::set_postures(parameters, scenario::read_robot_postures(references, names), references);
+    config::set_postures(parameters, scenario::read_robot_postures(references, names, S::name), references);
     if (loop != nullptr) {
       loop->period_s = parameters.period;
       loop->human_state_max_age_s = set.at("human_state_max_age").at(0);

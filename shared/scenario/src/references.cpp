@@ -93,7 +93,12 @@ References read_references(const std::string& path, const ReferencesRequest& req
            request.min_postures > 1 ? "a list of at least " + std::to_string(request.min_postures) + " postures needed"
                                     : std::string("missing or empty list"));
   References out;
-  if (const YAML::Node s = root["scenario"]) out.scenario = r.text(s, "scenario");
+  if (const YAML::Node s = root["scenario"]) {
+    out.scenario = r.text(s, "scenario");
+    if (!request.scenario.empty() && out.scenario != request.scenario)
+      r.fail(s, "scenario", "planned for scenario '" + out.scenario + "', these kernels are of '" +
+                                std::string(request.scenario) + "'");
+  }
   if (const YAML::Node s = root["scenario_file"]) out.scenario_file = r.text(s, "scenario_file");
   out.poses = request.poses;
   out.robot_joints.assign(request.robot_joints.begin(), request.robot_joints.end());
@@ -108,9 +113,11 @@ References read_references(const std::string& path, const ReferencesRequest& req
 }
 
 std::vector<Eigen::VectorXd> read_robot_postures(const std::string& path,
-                                                 const std::vector<std::string_view>& robot_joints) {
+                                                 const std::vector<std::string_view>& robot_joints,
+                                                 std::string_view scenario) {
   ReferencesRequest request;
   request.robot_joints = robot_joints;
+  request.scenario = scenario;
   std::vector<Eigen::VectorXd> out;
   for (ReferencePosture& p : read_references(path, request).postures) out.push_back(std::move(p.robot.joints));
   return out;

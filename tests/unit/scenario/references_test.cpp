@@ -26,6 +26,12 @@ using ergolift::scenario::ReferencesRequest;
 
 const std::vector<std::string_view> kJoints = {"l_elbow", "r_elbow"};
 
+ReferencesRequest robot_request() {
+  ReferencesRequest request;
+  request.robot_joints = kJoints;
+  return request;
+}
+
 fs::path write(const std::string& name, const std::string& text) {
   const fs::path dir = fs::temp_directory_path() / ("ergolift_refs_" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -41,7 +47,7 @@ TEST(References, ReadsThePosturesInTheControllersJointOrder) {
                            "    robot: {joints: {r_elbow: 0.5, l_elbow: 0.4, neck_pitch: 0.1}}\n"
                            "  - height: 0.75\n"
                            "    robot: {joints: {l_elbow: 1.25, r_elbow: 1.5}}\n");
-  const auto postures = read_references(p.string(), ReferencesRequest{kJoints}).postures;
+  const auto postures = read_references(p.string(), robot_request()).postures;
   ASSERT_EQ(postures.size(), 2u);
   EXPECT_DOUBLE_EQ(postures[0].height, 0.35);
   EXPECT_DOUBLE_EQ(postures[0].robot.joints(0), 0.4);
@@ -79,7 +85,7 @@ TEST(References, EveryBadFileIsOneLineNamingTheFileTheFieldAndTheValue) {
   for (const Case& c : cases) {
     const fs::path p = write("bad" + std::to_string(k++) + ".yaml", c.text);
     try {
-      (void)read_references(p.string(), ReferencesRequest{kJoints});
+      (void)read_references(p.string(), robot_request());
       ADD_FAILURE() << "accepted: " << c.text;
     } catch (const ergolift::InputError& e) {
       const std::string what = e.what();
@@ -88,11 +94,31 @@ TEST(References, EveryBadFileIsOneLineNamingTheFileTheFieldAndTheValue) {
     }
   }
   try {
-    (void)read_references("/nonexistent/references.yaml", ReferencesRequest{kJoints});
+    (void)read_references("/nonexistent/references.yaml", robot_request());
     ADD_FAILURE() << "accepted a missing file";
   } catch (const ergolift::InputError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/references.yaml: cannot open the references file");
   }
+  fs::remove_all(fs::temp_directory_path() / ("ergolift_refs_" + std::to_string(::getpid())));
+}
+
+// The `scenario:` key names the scenario the postures were planned for: a reader of other
+// kernels refuses the file on that line, and a reader that names none, or the same, takes it.
+TEST(References, AFilePlannedForAnotherScenarioIsRefused) {
+  const fs::path p = write("other_scenario.yaml",
+                           "format: ergolift-references-1\n"
+                           "scenario: icub3\n"
+                           "postures:\n"
+                           "  - robot: {joints: {l_elbow: 0.4, r_elbow: 1}}\n");
+  try {
+    (void)read_robot_postures(p.string(), kJoints, "paper");
+    ADD_FAILURE() << "accepted postures planned for another scenario";
+  } catch (const ergolift::InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              p.string() + ":2: scenario: planned for scenario 'icub3', these kernels are of 'paper'");
+  }
+  EXPECT_EQ(read_robot_postures(p.string(), kJoints, "icub3").size(), 1u);
+  EXPECT_EQ(read_robot_postures(p.string(), kJoints).size(), 1u);
   fs::remove_all(fs::temp_directory_path() / ("ergolift_refs_" + std::to_string(::getpid())));
 }
 
@@ -130,7 +156,7 @@ TEST(References, WhatTheWriterWritesTheReaderReadsBackExactly) {
   const fs::path p = fs::temp_directory_path() / ("ergolift_refs_rt_" + std::to_string(::getpid()) + ".yaml");
   ergolift::scenario::write_references(p.string(), written);
   const std::vector<std::string_view> robot = {"l_elbow", "r_elbow"}, human = {"lumbar_pitch"};
-  ReferencesRequest request{robot, human, true, 3, true};
+  ReferencesRequest request{robot, human, true, 3, true, {}};
   const References read = read_references(p.string(), request);
   EXPECT_EQ(read.scenario, "paper");
   EXPECT_EQ(read.scenario_file, "/models/paper.yaml");

@@ -55,15 +55,21 @@ struct ReferencesRequest {
   bool poses = false;           // heights, the box's pose and the bases' poses
   std::size_t min_postures = 1;
   bool even_heights = false;    // the heights rise evenly (a path of evenly spaced nodes)
+  // The scenario the reader's kernels were generated from: a file's `scenario:` key, when
+  // present, must name it (postures of another robot's joints must not pass by name alone).
+  // Empty: not checked.
+  std::string_view scenario;
 };
 
 // Throws ergolift::InputError with one line naming the file, the line, the field and the
-// value. A `format:` key, when present, must be kReferencesFormat.
+// value. A `format:` key, when present, must be kReferencesFormat; a `scenario:` key must
+// be ReferencesRequest::scenario when that is set.
 References read_references(const std::string& path, const ReferencesRequest& request);
 
 // What the controller reads: the robot's joint positions of every posture, by name.
 std::vector<Eigen::VectorXd> read_robot_postures(const std::string& path,
-                                                 const std::vector<std::string_view>& robot_joints);
+                                                 const std::vector<std::string_view>& robot_joints,
+                                                 std::string_view scenario = {});
 
 // What the controller's side writes: the robot's joints only.
 References robot_references(const std::vector<std::string>& robot_joints,

@@ -145,7 +145,8 @@ struct ClosedLoopSetup {
   void read_planned() {
     planned = read_planned_postures(opt.references_in,
                                     std::vector<std::string_view>(Robot::joint_names.begin(), Robot::joint_names.end()),
-                                    std::vector<std::string_view>(Human::joint_names.begin(), Human::joint_names.end()));
+                                    std::vector<std::string_view>(Human::joint_names.begin(), Human::joint_names.end()),
+                                    S::name);
     p_box_low = planned.front().p_box;
     p_box_high = planned.back().p_box;
     planned = refine_planned<S>(planned, opt.planned_subdivisions);

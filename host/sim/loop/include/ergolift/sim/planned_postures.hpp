@@ -16,9 +16,10 @@ using PlannedAgent = scenario::AgentReference;
 
 inline std::vector<PlannedPosture> read_planned_postures(const std::string& path,
                                                          const std::vector<std::string_view>& robot_joints,
-                                                         const std::vector<std::string_view>& human_joints) {
+                                                         const std::vector<std::string_view>& human_joints,
+                                                         std::string_view scenario = {}) {
   const scenario::ReferencesRequest request{robot_joints, human_joints, /*poses=*/true, /*min_postures=*/2,
-                                            /*even_heights=*/true};
+                                            /*even_heights=*/true, scenario};
   return scenario::read_references(path, request).postures;
 }
 
