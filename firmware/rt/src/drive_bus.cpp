@@ -1,5 +1,7 @@
 #include "ergolift/rt/drive_bus.hpp"
 
+#include "ergolift/safety/realtime_scope.hpp"
+
 namespace ergolift::rt {
 
 bool DriveBus::configure(const platform::DrivesConfig& config, const std::vector<std::string>& joints,
@@ -54,6 +56,7 @@ std::size_t DriveBus::send(platform::Transport& t, const double* tau, std::int64
     for (can::Frame f : frames_) {
       f.bus = b;
       f.timestamp_ns = now_ns;
+      const safety::BusIoInRealtimeScope io;
       if (t.send(f) == can::TransportStatus::ok) ++sent;
       else ++send_failures_;
     }

@@ -1,6 +1,9 @@
 // Interposes glibc's allocator entry points. A program that links this object resolves
 // malloc and its family here first (the executable precedes libc in symbol lookup); each
-// version counts and forwards to glibc's own implementation (__libc_*).
+// version counts and forwards to glibc's own implementation (__libc_*), or, in a program
+// that also links RealtimeSanitizer's runtime (tests/support), to that runtime's
+// interceptor, whose weak malloc these definitions displace: it checks the real-time
+// context first, so that an allocation inside a RealtimeScope still ends the run.
 #include "ergolift/heap_counter.hpp"
 
 #include <atomic>
@@ -14,6 +17,16 @@ void* __libc_realloc(void*, std::size_t);
 void* __libc_memalign(std::size_t, std::size_t);
 void* __libc_valloc(std::size_t);
 void __libc_free(void*);
+
+// RealtimeSanitizer's interceptors: null unless its runtime is linked.
+void* __interceptor_malloc(std::size_t) __attribute__((weak));
+void* __interceptor_calloc(std::size_t, std::size_t) __attribute__((weak));
+void* __interceptor_realloc(void*, std::size_t) __attribute__((weak));
+void* __interceptor_memalign(std::size_t, std::size_t) __attribute__((weak));
+void* __interceptor_aligned_alloc(std::size_t, std::size_t) __attribute__((weak));
+int __interceptor_posix_memalign(void**, std::size_t, std::size_t) __attribute__((weak));
+void* __interceptor_valloc(std::size_t) __attribute__((weak));
+void __interceptor_free(void*) __attribute__((weak));
 }
 
 namespace {
@@ -43,37 +56,44 @@ extern "C" {
 
 void* malloc(std::size_t size) {
   count_allocation(size);
+  if (&__interceptor_malloc != nullptr) return __interceptor_malloc(size);
   return __libc_malloc(size);
 }
 
 void* calloc(std::size_t n, std::size_t size) {
   count_allocation(n * size);
+  if (&__interceptor_calloc != nullptr) return __interceptor_calloc(n, size);
   return __libc_calloc(n, size);
 }
 
 void* realloc(void* p, std::size_t size) {
   count_allocation(size);
+  if (&__interceptor_realloc != nullptr) return __interceptor_realloc(p, size);
   return __libc_realloc(p, size);
 }
 
 void free(void* p) {
   count_deallocation(p);
+  if (&__interceptor_free != nullptr) return __interceptor_free(p);
   __libc_free(p);
 }
 
 void* memalign(std::size_t alignment, std::size_t size) {
   count_allocation(size);
+  if (&__interceptor_memalign != nullptr) return __interceptor_memalign(alignment, size);
   return __libc_memalign(alignment, size);
 }
 
 void* aligned_alloc(std::size_t alignment, std::size_t size) {
   count_allocation(size);
+  if (&__interceptor_aligned_alloc != nullptr) return __interceptor_aligned_alloc(alignment, size);
   return __libc_memalign(alignment, size);
 }
 
 int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
   if (alignment % sizeof(void*) != 0 || (alignment & (alignment - 1)) != 0) return EINVAL;
   count_allocation(size);
+  if (&__interceptor_posix_memalign != nullptr) return __interceptor_posix_memalign(out, alignment, size);
   void* p = __libc_memalign(alignment, size);
   if (p == nullptr && size != 0) return ENOMEM;
   *out = p;
@@ -82,6 +102,7 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 
 void* valloc(std::size_t size) {
   count_allocation(size);
+  if (&__interceptor_valloc != nullptr) return __interceptor_valloc(size);
   return __libc_valloc(size);
 }
 

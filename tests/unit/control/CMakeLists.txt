@@ -7,7 +7,7 @@ add_executable(controller_test controller_paper_test.cpp controller_reference_te
                advancement_test.cpp cone_test.cpp pseudo_inverse_test.cpp
                allocation_test.cpp qp_sizes_test.cpp)
 target_link_libraries(controller_test PRIVATE ergolift_config ergolift_controller_paper
-                      ergolift_controller_control_reference ergolift_heap_counter GTest::gtest_main)
+                      ergolift_controller_control_reference ergolift_heap_counter ergolift_test_rtsan GTest::gtest_main)
 target_compile_definitions(controller_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
   ERGOLIFT_CONTROL_REFERENCE_SCENARIO="${CMAKE_CURRENT_BINARY_DIR}/control_reference.yaml")
 gtest_discover_tests(controller_test DISCOVERY_TIMEOUT 60)

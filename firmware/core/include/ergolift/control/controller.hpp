@@ -28,6 +28,7 @@
 #include "ergolift/control/trajectory_advancement.hpp"
 #include "ergolift/qp/dense_qp_solver.hpp"
 #include "ergolift/rbd/algorithms.hpp"
+#include "ergolift/safety/realtime_scope.hpp"
 #include "ergolift/spatial/skew.hpp"
 
 namespace ergolift::control {
@@ -365,6 +366,7 @@ ControllerStatus CollaborativeController<S>::activate(const Inputs& in, double p
 
 template <class S>
 TickStatus CollaborativeController<S>::tick(const Inputs& in, Outputs& out) noexcept {
+  const safety::RealtimeScope realtime;
   const std::uint64_t t0 = now();
   if (!active_) return out.status = TickStatus::not_active;
   if (!finite(in) || !update_dynamics(in)) return fail(out, TickStatus::invalid_input);

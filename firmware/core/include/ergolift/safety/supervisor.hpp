@@ -33,6 +33,7 @@
 #include <array>
 #include <cstdint>
 
+#include "ergolift/safety/realtime_scope.hpp"
 #include "ergolift/scenario/defaults.hpp"
 
 namespace ergolift::safety {
@@ -124,6 +125,7 @@ class Supervisor {
   explicit Supervisor(const SupervisorParameters& p = {}) noexcept : p_(p) {}
 
   Transition step(const CycleFacts& f) noexcept {
+    const RealtimeScope realtime;
     count(f);
     const SupervisorState from = state_;
     SupervisorCause cause = SupervisorCause::none;

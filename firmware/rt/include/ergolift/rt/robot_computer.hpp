@@ -28,6 +28,7 @@
 #include "ergolift/rt/drive_bus.hpp"
 #include "ergolift/safety/encoder_check.hpp"
 #include "ergolift/safety/person_check.hpp"
+#include "ergolift/safety/realtime_scope.hpp"
 #include "ergolift/safety/safety_parameters.hpp"
 #include "ergolift/safety/supervisor.hpp"
 #include "ergolift/safety/torque_clamp.hpp"
@@ -101,6 +102,7 @@ class RobotComputer {
   // cycle() for callers that took the frames themselves (drives().take()).
   CycleResult step(Phase phase, std::int64_t now_ns, const Inputs& sensors, platform::Transport& t,
                    const CycleContext& context = {}) noexcept {
+    const safety::RealtimeScope realtime;
     drives_.update(now_ns);
     CycleResult r;
     for (std::size_t j = 0; j < drives_.joint_count(); ++j) {
