@@ -13,8 +13,8 @@ using Advancement = ergolift::control::TrajectoryAdvancement<3, 8, 3>;
 using Joints = Advancement::Joints;
 
 Advancement three_postures(double gain = 3000.0, double max_step = 0.5) {
-  std::array<Joints, 8> postures{};
-  postures[0] = Joints(0.0, 0.0, 0.0);
+  std::array<Joints, 8> postures;  // Eigen's vectors start uninitialised: all zero first
+  postures.fill(Joints::Zero());
   postures[1] = Joints(1.0, -0.5, 0.2);
   postures[2] = Joints(1.5, -1.5, 0.2);
   Advancement a;
@@ -115,7 +115,9 @@ TEST(TrajectoryAdvancement, TheReferencesKeepEveryJointWithinItsSpeedLimit) {
     a.step(J_s * a.delta(a.psi()), p, top, Eigen::Vector3d::Zero(), dt);
     const Joints rate = a.desired_rate();
     for (int j = 0; j < 3; ++j) worst = std::max(worst, std::abs(rate(j)) / v_max(j));
-    if (k == 999) EXPECT_NEAR(a.psi(), 0.5, 1e-9);  // 1 s at 0.5/s on segment 0
+    if (k == 999) {
+      EXPECT_NEAR(a.psi(), 0.5, 1e-9);  // 1 s at 0.5/s on segment 0
+    }
   }
   EXPECT_LE(worst, 1.0 + 1e-9);
   EXPECT_GT(worst, 0.99);  // and it does use the limit

@@ -26,7 +26,9 @@ TEST(PeriodicClock, DeadlinesAreWholePeriodsApartAndNeverEarly) {
   for (int k = 0; k < 50; ++k) {
     const std::int64_t deadline = clock.wait();
     EXPECT_GE(PeriodicClock::now_ns(), deadline);  // clock_nanosleep never returns early
-    if (k > 0) EXPECT_EQ((deadline - previous) % kPeriod, 0) << "cycle " << k;
+    if (k > 0) {
+      EXPECT_EQ((deadline - previous) % kPeriod, 0) << "cycle " << k;
+    }
     previous = deadline;
   }
   const auto& s = clock.statistics();

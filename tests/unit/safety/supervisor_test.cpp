@@ -88,7 +88,9 @@ TEST(Supervisor, EachWatchedFaultEngagesSafeHoldAfterExactlyItsTicks) {
       const int ticks = p.*fault.ticks;
       // One tick short, then a clean tick: the streak starts again.
       for (int k = 1; k < ticks; ++k) ASSERT_EQ(s.step(f).to, from) << fault.name << " " << k;
-      if (from == SupervisorState::hold) ASSERT_EQ(s.state(), from);
+      if (from == SupervisorState::hold) {
+        ASSERT_EQ(s.state(), from);
+      }
       Supervisor fresh = at(from, p);
       for (int k = 1; k < ticks; ++k) fresh.step(f);
       const Transition t = fresh.step(f);

@@ -60,7 +60,7 @@ class BaseEstimator {
     q_.s = s;
     q_.p_IB.setZero();  // feet relative to the base origin, inertial axes
     rbd::forward_kinematics<Robot>(q_, ws_);
-    std::array<Eigen::Vector3d, 2> r_BF;
+    std::array<Eigen::Vector3d, 2> r_BF{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // feet_ of them set
     for (int k = 0; k < feet_; ++k) r_BF[k] = rbd::frame_position<Robot>(ws_, foot_[k]);
     const Eigen::Vector3d p_IB = anchor_[stance_] - r_BF[stance_];
     if (feet_ == 2) {
