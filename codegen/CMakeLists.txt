@@ -14,3 +14,5 @@ target_link_libraries(ergolift_codegen_lib PUBLIC ergolift_scenario ergolift_sha
 
 add_executable(ergolift-codegen src/main.cpp)
 target_link_libraries(ergolift-codegen PRIVATE ergolift_codegen_lib)
+set_target_properties(ergolift-codegen PROPERTIES EXPORT_NAME codegen)
+install(TARGETS ergolift-codegen EXPORT ergoliftTargets)

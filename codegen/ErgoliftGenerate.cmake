@@ -11,7 +11,15 @@
 # scenario; include controller.hpp and link that library instead of instantiating it.
 # The generator writes a depfile naming the scenario and every URDF it read, so editing
 # any of them regenerates; it rewrites only files whose content changed.
+#
+# The same function in this tree and in the installed package (find_package(ergolift)):
+# ERGOLIFT_CODEGEN and ERGOLIFT_CORE name the generator and the kernels' header library
+# (here ergolift-codegen and ergolift_core; in the package ergolift::codegen, ergolift::core).
 set(ERGOLIFT_GENERATED_AGENTS robot human object)
+if(NOT DEFINED ERGOLIFT_CODEGEN)
+  set(ERGOLIFT_CODEGEN ergolift-codegen)
+  set(ERGOLIFT_CORE ergolift_core)
+endif()
 
 function(ergolift_generate)
   cmake_parse_arguments(GEN "CONTROLLER" "NAME;SCENARIO" "AGENTS" ${ARGN})
@@ -31,9 +39,9 @@ function(ergolift_generate)
   endif()
   add_custom_command(
     OUTPUT ${outputs}
-    COMMAND ergolift-codegen ${GEN_SCENARIO} -o ${root} --name ${GEN_NAME} ${controller_flag}
+    COMMAND ${ERGOLIFT_CODEGEN} ${GEN_SCENARIO} -o ${root} --name ${GEN_NAME} ${controller_flag}
             --depfile ${root}/${GEN_NAME}.d
-    DEPENDS ergolift-codegen ${GEN_SCENARIO}
+    DEPENDS ${ERGOLIFT_CODEGEN} ${GEN_SCENARIO}
     DEPFILE ${root}/${GEN_NAME}.d
     COMMENT "Generating kernels for scenario ${GEN_NAME}"
     VERBATIM)
@@ -41,7 +49,7 @@ function(ergolift_generate)
   add_library(ergolift_gen_${GEN_NAME} INTERFACE)
   add_dependencies(ergolift_gen_${GEN_NAME} ergolift_gen_${GEN_NAME}_files)
   target_include_directories(ergolift_gen_${GEN_NAME} INTERFACE ${root})
-  target_link_libraries(ergolift_gen_${GEN_NAME} INTERFACE ergolift_core)
+  target_link_libraries(ergolift_gen_${GEN_NAME} INTERFACE ${ERGOLIFT_CORE})
   if(GEN_CONTROLLER)
     add_library(ergolift_controller_${GEN_NAME} STATIC ${out}/controller.cpp)
     target_link_libraries(ergolift_controller_${GEN_NAME} PUBLIC ergolift_gen_${GEN_NAME})
