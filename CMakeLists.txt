@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(ergolift VERSION 0.1.0 LANGUAGES CXX)
+project(ergolift VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Human-robot collaborative payload lifting: kernels, controller, robot loop (BSD-3-Clause)")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -15,6 +16,12 @@ option(ERGOLIFT_BUILD_TESTS "Build tests and benchmarks" ON)
 # The readers' libFuzzer fuzzers with AddressSanitizer and UndefinedBehaviorSanitizer, in a
 # tree of their own built with clang (.ci/fuzz): every library is instrumented for them.
 option(ERGOLIFT_FUZZ "Build the fuzzers of every reader (clang, libFuzzer)" OFF)
+# "all" every test; "sanitize" the unit, parser and HIL tests the sanitizer build runs.
+set(ERGOLIFT_TEST_SET "all" CACHE STRING "Which tests to build: all or sanitize")
+set_property(CACHE ERGOLIFT_TEST_SET PROPERTY STRINGS all sanitize)
+if(NOT ERGOLIFT_TEST_SET MATCHES "^(all|sanitize)$")
+  message(FATAL_ERROR "ERGOLIFT_TEST_SET: expected all or sanitize, got '${ERGOLIFT_TEST_SET}'")
+endif()
 # Where the third-party reference models live (read-only, never copied into the repository).
 set(ERGOLIFT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH
     "Folder with the reference models used by the validation tests")
@@ -27,6 +34,12 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 if(ERGOLIFT_NATIVE AND NOT CMAKE_CROSSCOMPILING)
   add_compile_options(-march=native)
+endif()
+# GCC 12's x86 intrinsics warn about their own deliberately uninitialised vectors wherever
+# Eigen inlines them; included first under a pragma, only those headers' locations are quiet.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_options("SHELL:-include ${CMAKE_SOURCE_DIR}/toolchains/gcc12-x86-intrinsics.hpp")
 endif()
 
 if(ERGOLIFT_FUZZ)
@@ -50,6 +63,27 @@ add_subdirectory(codegen)
 add_subdirectory(firmware)
 add_subdirectory(host)
 add_subdirectory(models)
+
+# Every program of build/bin/ and nothing else: what the main job builds (.ci/main).
+add_custom_target(ergolift_programs DEPENDS ergolift ergolift-sim ergolift-plan ergolift-stream
+                  ergolift-human ergolift-qp ergolift-codegen ergolift-rt ergolift-can-plan)
+
+# cmake --install: the programs, the kernels' headers and the generator, and the CMake
+# package (find_package(ergolift), ergolift_generate()); examples/own-robot uses nothing else.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ergolift ergolift-sim ergolift-plan ergolift-stream ergolift-human ergolift-qp
+                ergolift-rt ergolift-can-plan)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+set(ERGOLIFT_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ergolift)
+install(EXPORT ergoliftTargets NAMESPACE ergolift:: DESTINATION ${ERGOLIFT_PACKAGE_DIR})
+configure_package_config_file(codegen/ergoliftConfig.cmake.in ${CMAKE_BINARY_DIR}/ergoliftConfig.cmake
+                              INSTALL_DESTINATION ${ERGOLIFT_PACKAGE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/ergoliftConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/ergoliftConfig.cmake ${CMAKE_BINARY_DIR}/ergoliftConfigVersion.cmake
+              codegen/ErgoliftGenerate.cmake
+        DESTINATION ${ERGOLIFT_PACKAGE_DIR})
 
 if(ERGOLIFT_BUILD_TESTS)
   enable_testing()
