@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <system_error>
 
 namespace ergolift::scenario {
 namespace {
@@ -63,8 +64,10 @@ AgentSpec read_agent(const Reader& r, const YAML::Node& node, const std::string&
   const YAML::Node urdf = r.required(node, field, "urdf");
   const fs::path urdf_path = r.text(urdf, field + ".urdf");
   agent.urdf = (urdf_path.is_absolute() ? urdf_path : folder / urdf_path).lexically_normal();
-  if (!fs::is_regular_file(agent.urdf))
-    r.fail(urdf, field + ".urdf", "no such file '" + agent.urdf + "'");
+  std::error_code error;  // a name too long for the file system throws without one
+  if (!fs::is_regular_file(agent.urdf, error))
+    r.fail(urdf, field + ".urdf",
+           (error ? error.message() + ": '" + agent.urdf + "'" : "no such file '" + agent.urdf + "'"));
   agent.base = r.text(r.required(node, field, "base"), field + ".base");
   if (node["floating_base"])
     agent.floating_base = r.boolean(node["floating_base"], field + ".floating_base");

@@ -104,6 +104,13 @@ TEST_F(BadInput, MissingUrdfFile) {
   expect_one_line_error({"scenario.yaml", "agents.robot.urdf", "arm.urdf"});
 }
 
+// A name longer than the file system takes (found by the scenario fuzzer: the file system's
+// exception escaped the reader).
+TEST_F(BadInput, UrdfPathTooLongForTheFileSystem) {
+  write("scenario.yaml", "agents:\n  robot:\n    urdf: " + std::string(5000, 'u') + ".urdf\n    base: base\n");
+  expect_one_line_error({"scenario.yaml:3:", "agents.robot.urdf", "File name too long"});
+}
+
 TEST_F(BadInput, MalformedUrdf) {
   write("arm.urdf", "<robot name=\"arm\"><link name=\"base\"></robot");
   write("scenario.yaml", arm_scenario());
