@@ -93,7 +93,88 @@ bool parse(int argc, char** argv, Options& o) {
   return true;
 }
 
+// The controller, configured and active, on its standing scene: the scene's own posture, or
+// the first of a references file's (whose postures it then follows).
+struct Setup {
+  std::unique_ptr<control::CollaborativeController<S>> controller;
+  std::unique_ptr<config::StandingScene<S>> scene;
+};
+
+bool set_up(const std::string& parameters_file, const std::string& references, Setup& setup) {
+  setup.controller = std::make_unique<control::CollaborativeController<S>>();
+  try {
+    const scenario::ParameterSet set =
+        parameters_file.empty() ? config::generated_parameters<S>()
+                                : scenario::read_parameters_file(parameters_file, config::generated_parameters<S>());
+    const std::string source = parameters_file.empty() ? "(compiled-in parameters)" : parameters_file;
+    const auto parameters = config::controller_parameters<S>(set, source, source + ": ");
+    const auto human_arms = config::find_arm_joints<S, typename S::Human>(control::Agent::human);
+    if (references.empty()) {
+      setup.scene = std::make_unique<config::StandingScene<S>>(config::StandingScene<S>::make(
+          parameters, config::find_arm_joints<S, typename S::Robot>(control::Agent::robot), human_arms, 0.55));
+    } else {
+      // The robot stands in the file's first posture, where its references start: any other
+      // posture would ask the postural task for a jump no QP can follow.
+      const std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
+      const std::vector<Eigen::VectorXd> postures = scenario::read_robot_postures(references, names, S::name);
+      auto with_postures = parameters;
+      config::set_postures(with_postures, postures, references);
+      setup.scene = std::make_unique<config::StandingScene<S>>(
+          config::StandingScene<S>::at_posture(with_postures, with_postures.postures[0], human_arms));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return false;
+  }
+  if (setup.controller->configure(setup.scene->parameters, monotonic_ns) != control::ControllerStatus::ok ||
+      setup.controller->activate(setup.scene->inputs) != control::ControllerStatus::ok) {
+    std::cerr << "error: the controller rejected the scenario's parameters or the scene\n";
+    return false;
+  }
+  return true;
+}
+
+// Per tick, in microseconds: wall time, thread CPU time and the split; the QP's iterations.
+struct Samples {
+  std::vector<double> total, total_cpu, dynamics, assembly, qp, iterations;
+  long failed = 0;
+  std::uint64_t allocations = 0;
+};
+
+Samples sample_ticks(Setup& setup, long ticks) {
+  Samples s;
+  for (auto* v : {&s.total, &s.total_cpu, &s.dynamics, &s.assembly, &s.qp, &s.iterations})
+    v->reserve(static_cast<std::size_t>(ticks));
+  auto in = setup.scene->inputs;
+  typename control::CollaborativeController<S>::Outputs out;
+  for (long k = 0; k < ticks; ++k) {
+    setup.scene->sway(1e-3 * static_cast<double>(k), in);
+    const HeapCounter counter;
+    const std::uint64_t cpu_start = thread_cpu_ns();
+    setup.controller->tick(in, out);
+    s.total_cpu.push_back(1e-3 * static_cast<double>(thread_cpu_ns() - cpu_start));
+    s.allocations += counter.allocations();
+    s.failed += out.status != control::TickStatus::ok;
+    s.total.push_back(1e-3 * out.timings.total_ns);
+    s.dynamics.push_back(1e-3 * out.timings.dynamics_ns);
+    s.assembly.push_back(1e-3 * out.timings.assembly_ns);
+    s.qp.push_back(1e-3 * out.timings.qp_ns);
+    s.iterations.push_back(out.qp_iterations);
+  }
+  return s;
+}
+
 }  // namespace
+
+bool time_ticks(long ticks, TickTiming& timing) {
+  Setup setup;
+  if (!set_up("", "", setup)) return false;
+  const Samples s = sample_ticks(setup, ticks);
+  const Distribution t = distribution(s.total);
+  timing = {ticks, s.failed, t.p50, t.p99, t.max,
+            static_cast<double>(s.allocations) / static_cast<double>(ticks)};
+  return true;
+}
 
 int run_bench(int argc, char** argv) {
   for (int i = 1; i < argc; ++i)
@@ -107,64 +188,13 @@ int run_bench(int argc, char** argv) {
     }
   Options o;
   if (!parse(argc, argv, o)) return 2;
-  using Controller = control::CollaborativeController<S>;
-  auto controller = std::make_unique<Controller>();
-  std::unique_ptr<config::StandingScene<S>> scene;
-  try {
-    const scenario::ParameterSet set =
-        o.parameters.empty() ? config::generated_parameters<S>()
-                             : scenario::read_parameters_file(o.parameters, config::generated_parameters<S>());
-    const std::string source = o.parameters.empty() ? "(compiled-in parameters)" : o.parameters;
-    const auto parameters = config::controller_parameters<S>(set, source, source + ": ");
-    const auto human_arms = config::find_arm_joints<S, typename S::Human>(control::Agent::human);
-    if (o.references.empty()) {
-      scene = std::make_unique<config::StandingScene<S>>(config::StandingScene<S>::make(
-          parameters, config::find_arm_joints<S, typename S::Robot>(control::Agent::robot), human_arms, 0.55));
-    } else {
-      // The robot stands in the file's first posture, where its references start: any other
-      // posture would ask the postural task for a jump no QP can follow.
-      const std::vector<std::string_view> names(S::Robot::joint_names.begin(), S::Robot::joint_names.end());
-      const std::vector<Eigen::VectorXd> postures = scenario::read_robot_postures(o.references, names, S::name);
-      auto with_postures = parameters;
-      config::set_postures(with_postures, postures, o.references);
-      scene = std::make_unique<config::StandingScene<S>>(
-          config::StandingScene<S>::at_posture(with_postures, with_postures.postures[0], human_arms));
-    }
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
-  if (controller->configure(scene->parameters, monotonic_ns) != control::ControllerStatus::ok ||
-      controller->activate(scene->inputs) != control::ControllerStatus::ok) {
-    std::cerr << "error: the controller rejected the scenario's parameters or the scene\n";
-    return 1;
-  }
-
-  std::vector<double> total, total_cpu, dynamics, assembly, qp, iterations;
-  total.reserve(o.ticks);
-  total_cpu.reserve(o.ticks);
-  dynamics.reserve(o.ticks);
-  assembly.reserve(o.ticks);
-  qp.reserve(o.ticks);
-  iterations.reserve(o.ticks);
-  auto in = scene->inputs;
-  typename Controller::Outputs out;
-  long failed = 0;
-  std::uint64_t allocations = 0;
-  for (long k = 0; k < o.ticks; ++k) {
-    scene->sway(1e-3 * static_cast<double>(k), in);
-    const HeapCounter counter;
-    const std::uint64_t cpu_start = thread_cpu_ns();
-    controller->tick(in, out);
-    total_cpu.push_back(1e-3 * static_cast<double>(thread_cpu_ns() - cpu_start));
-    allocations += counter.allocations();
-    failed += out.status != control::TickStatus::ok;
-    total.push_back(1e-3 * out.timings.total_ns);
-    dynamics.push_back(1e-3 * out.timings.dynamics_ns);
-    assembly.push_back(1e-3 * out.timings.assembly_ns);
-    qp.push_back(1e-3 * out.timings.qp_ns);
-    iterations.push_back(out.qp_iterations);
-  }
+  Setup setup;
+  if (!set_up(o.parameters, o.references, setup)) return 1;
+  const Samples samples = sample_ticks(setup, o.ticks);
+  const std::vector<double>&total = samples.total, &total_cpu = samples.total_cpu, &dynamics = samples.dynamics,
+                            &assembly = samples.assembly, &qp = samples.qp, &iterations = samples.iterations;
+  const long failed = samples.failed;
+  const std::uint64_t allocations = samples.allocations;
   const Distribution t = distribution(total), tc = distribution(total_cpu),
                      d = distribution(dynamics),
                      a = distribution(assembly), q = distribution(qp),

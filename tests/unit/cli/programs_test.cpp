@@ -70,6 +70,7 @@ TEST_F(Programs, EveryProgramAndCommandAnswersHelpOnStdout) {
       {ERGOLIFT_BIN, "stream --help"},   {ERGOLIFT_PLAN_BIN, "--help"},     {ERGOLIFT_SIM_BIN, "--help"},
       {ERGOLIFT_HUMAN_BIN, "--help"},    {ERGOLIFT_QP_BIN, "--help"},       {ERGOLIFT_STREAM_BIN, "--help"},
       {ERGOLIFT_RT_BIN, "--help"},       {ERGOLIFT_RT_BIN, "run --help"},   {ERGOLIFT_RT_BIN, "bench --help"},
+      {ERGOLIFT_RT_BIN, "check --help"},
       {ERGOLIFT_CAN_PLAN_BIN, "--help"}, {ERGOLIFT_CODEGEN_BIN, "--help"}};
   for (const auto& [program, args] : programs) {
     const Outcome r = run(program, args);
@@ -92,6 +93,8 @@ TEST_F(Programs, OutOfRangeArgumentsAreOneLineAndWriteNothing) {
       {ERGOLIFT_PLAN_BIN, "--heights 0.35:0.35:5 --out refs.yaml", "FROM must be below TO"},
       {ERGOLIFT_QP_BIN, "huge.qp", "fit in the file"},
       {ERGOLIFT_RT_BIN, "bench --ticks 2000000000", "from 1 to 10000000, got '2000000000'"},
+      {ERGOLIFT_RT_BIN, "check --seconds 1e9", "--seconds: expected 0.1 to 600, got '1e9'"},
+      {ERGOLIFT_RT_BIN, "check --priority 100", "--priority: expected an integer from 1 to 99, got '100'"},
       {ERGOLIFT_SIM_BIN, "--duration 1e9 --out run --no-plots", "--duration: 1e9 s is beyond 14400"},
       {ERGOLIFT_STREAM_BIN, "--input synthetic --count 0.5", "--count: '0.5' is not a whole number"},
       {ERGOLIFT_STREAM_BIN, "--input synthetic --seed 1e20", "--seed: '1e20' is not a whole number"},
@@ -107,6 +110,23 @@ TEST_F(Programs, OutOfRangeArgumentsAreOneLineAndWriteNothing) {
     files.erase(std::remove(files.begin(), files.end(), "huge.qp"), files.end());
     EXPECT_TRUE(files.empty()) << name << " wrote " << files.front();
   }
+}
+
+// The preflight on this machine: every item has its line, and the CAN interfaces of the
+// compiled-in drives, which this kernel cannot have, fail it by name.
+TEST_F(Programs, TheRobotComputersPreflightNamesEveryItemAndFailsOnMissingInterfaces) {
+  const Outcome r = run(ERGOLIFT_RT_BIN, "check --seconds 0.2 --ticks 200");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  for (const char* item : {"  kernel: ", "  memlock: ", "  sched_fifo: ", "  wake-up: ", "  clock: ", "  tick: "})
+    EXPECT_NE(r.out.find(item), std::string::npos) << item << " missing:\n" << r.out;
+  EXPECT_NE(r.out.find("FAIL  can can0: no such interface"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cannot run the loop"), std::string::npos) << r.out;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("this computer", 0) == 0) continue;
+    EXPECT_TRUE(line.rfind("PASS  ", 0) == 0 || line.rfind("WARN  ", 0) == 0 || line.rfind("FAIL  ", 0) == 0) << line;
+  }
+  EXPECT_TRUE(written().empty());
 }
 
 }  // namespace
