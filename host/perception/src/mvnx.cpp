@@ -13,6 +13,7 @@
 #include <tinyxml2.h>
 
 #include "ergolift/input_error.hpp"
+#include "ergolift/printable.hpp"
 #include "ergolift/scenario/atomic_file.hpp"
 
 namespace ergolift::perception {
@@ -28,7 +29,8 @@ std::string tag(const char* name) {
 }
 
 [[noreturn]] void fail(const std::string& path, int line, const std::string& what) {
-  throw InputError(path + ":" + std::to_string(line) + ": " + what);
+  // `what` may quote the file (tokens, labels, tinyxml2's own text): one line whatever it is.
+  throw InputError(path + ":" + std::to_string(line) + ": " + printable(what, 400));
 }
 
 const XMLElement* child(const std::string& path, const XMLElement* e, const char* name) {
@@ -193,7 +195,8 @@ Recording to_recording(const Mvnx& m, const std::vector<std::pair<std::string, s
     int s = -1, k = -1;
     for (std::size_t i = 0; i < m.segments.size(); ++i)
       if (m.segments[i] == label) s = static_cast<int>(i);
-    if (s < 0) throw InputError(path + ": segment '" + label + "' (for frame '" + frame + "') is not in the file");
+    if (s < 0) throw InputError(path + ": segment '" + printable(label) + "' (for frame '" + printable(frame) +
+                                "') is not in the file");
     for (std::size_t i = 0; i < m.sensors.size(); ++i)
       if (m.sensors[i] == label) k = static_cast<int>(i);
     segment.push_back(s);

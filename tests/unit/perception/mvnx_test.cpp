@@ -133,4 +133,14 @@ TEST(Mvnx, ErrorsNameTheLineAndElement) {
   EXPECT_THROW(read_mvnx(temp_file("missing.mvnx").string()), InputError);
 }
 
+// tinyxml2's message quotes the file's text, line breaks included (found by the MVNX
+// fuzzer): the error is still one line.
+TEST(Mvnx, MalformedXmlIsOneLineWhateverTheParserQuotes) {
+  std::string text = text_of(small_mvnx(2));
+  text.insert(text.find("<orientation>") + 13, "1 0 0 0<?xml a\nb?>");
+  const std::string e = error_of(text);
+  EXPECT_NE(e.find("malformed XML"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+}
+
 }  // namespace
