@@ -74,7 +74,7 @@ constexpr const char* kUsage =
     "  one line per item, PASS / WARN / FAIL; exit status 0 no FAIL, 1 a FAIL, 2 bad arguments\n";
 
 bool parse(int argc, char** argv, Options& o) {
-  for (int i = 1; i < argc; ++i) {
+  for (int i = 1; i < argc; i += 2) {  // every option takes one value
     const std::string a = argv[i];
     const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
     char* end = nullptr;
@@ -106,7 +106,6 @@ bool parse(int argc, char** argv, Options& o) {
       std::cerr << "ergolift-rt check: unknown option or missing value '" << a << "'\n" << kUsage;
       return false;
     }
-    ++i;
   }
   return true;
 }
