@@ -261,7 +261,7 @@ void check_wakeups(Report& r, const Options& o, double period_s) {
     request.cpu = o.cpu;
     grant = platform::acquire_realtime(request);
     const auto period = static_cast<std::int64_t>(std::llround(period_s * 1e9));
-    const auto n = static_cast<std::size_t>(o.seconds / period_s);
+    const auto n = std::max<std::size_t>(1, static_cast<std::size_t>(o.seconds / period_s));
     late_us.reserve(n);
     std::int64_t deadline = now_ns() + period;
     for (std::size_t k = 0; k < n; ++k, deadline += period) {
