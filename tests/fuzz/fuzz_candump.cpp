@@ -9,7 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ergolift::platform::CandumpLog log;
   std::string error;
   if (!ergolift::platform::parse_candump(ergolift::fuzz::text(data, size), "fuzz.log", log, error)) {
-    if (error.empty() || error.find('\n') != std::string::npos) std::abort();
+    ergolift::fuzz::expect_one_line(error);
     return 0;
   }
   const std::string once = ergolift::platform::format_candump(log);

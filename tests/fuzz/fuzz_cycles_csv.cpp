@@ -11,7 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<ergolift::rt::CycleRow> rows;
   std::string error;
   if (!ergolift::rt::read_cycles(ergolift::fuzz::as_file(data, size, ".csv"), names, rows, error)) {
-    if (error.empty() || error.find('\n') != std::string::npos || !rows.empty()) std::abort();
+    ergolift::fuzz::expect_one_line(error);
+    if (!rows.empty()) std::abort();
     return 0;
   }
   for (const auto& r : rows)

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -27,6 +28,11 @@ inline std::string as_file(const std::uint8_t* data, std::size_t size, const cha
     std::fclose(f);
   }
   return path;
+}
+
+// Every refusal is one line with something in it: anything else is a finding.
+inline void expect_one_line(const std::string& message) {
+  if (message.empty() || message.find('\n') != std::string::npos) std::abort();
 }
 
 }  // namespace ergolift::fuzz

@@ -9,14 +9,6 @@
 #include "ergolift/perception/mvnx.hpp"
 #include "fuzz_input.hpp"
 
-namespace {
-
-void one_line(const std::string& message) {
-  if (message.empty() || message.find('\n') != std::string::npos) std::abort();
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace ergolift::perception;
   const std::string path = ergolift::fuzz::as_file(data, size, ".mvnx");
@@ -24,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     mvnx = read_mvnx(path);
   } catch (const ergolift::InputError& e) {
-    one_line(e.what());
+    ergolift::fuzz::expect_one_line(e.what());
     return 0;
   }
   const std::string again = path + ".again.mvnx";
@@ -38,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     (void)to_recording(mvnx, {{mvnx.segments[0], "pelvis_imu"}}, /*with_positions=*/true, path);
   } catch (const ergolift::InputError& e) {
-    one_line(e.what());
+    ergolift::fuzz::expect_one_line(e.what());
   }
   return 0;
 }

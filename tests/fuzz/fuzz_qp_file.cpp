@@ -9,7 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ergolift::qp_file::DynamicProblem problem;
   std::string error;
   if (!ergolift::qp_file::parse_problem(ergolift::fuzz::text(data, size), "fuzz.qp", problem, error)) {
-    if (error.empty() || error.find('\n') != std::string::npos) std::abort();
+    ergolift::fuzz::expect_one_line(error);
     return 0;
   }
   if (ergolift::qp_file::invalid_input_reason(problem).empty()) std::abort();

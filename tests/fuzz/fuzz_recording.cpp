@@ -16,8 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     recording = read_recording(path);
   } catch (const ergolift::InputError& e) {
-    const std::string message = e.what();
-    if (message.empty() || message.find('\n') != std::string::npos) std::abort();
+    ergolift::fuzz::expect_one_line(e.what());
     return 0;
   }
   const std::string again = path + ".again.rec";

@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     (void)ergolift::codegen::build_model_ir(agent, Eigen::Vector3d(0.0, 0.0, -9.81));
   } catch (const ergolift::InputError& e) {
-    if (std::string(e.what()).find('\n') != std::string::npos) std::abort();
+    ergolift::fuzz::expect_one_line(e.what());
   }
   return 0;
 }

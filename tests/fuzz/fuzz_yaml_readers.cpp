@@ -10,14 +10,6 @@
 #include "ergolift/scenario/scenario.hpp"
 #include "fuzz_input.hpp"
 
-namespace {
-
-void one_line(const std::string& message) {
-  if (message.empty() || message.find('\n') != std::string::npos) std::abort();
-}
-
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const int reader = data[0] % 4;
@@ -45,12 +37,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       default: {
         const auto result = ergolift::platform::load_drives_config(path);
-        if (!result.ok) one_line(result.error);
+        if (!result.ok) ergolift::fuzz::expect_one_line(result.error);
         break;
       }
     }
   } catch (const ergolift::InputError& e) {
-    one_line(e.what());
+    ergolift::fuzz::expect_one_line(e.what());
   }
   return 0;
 }
