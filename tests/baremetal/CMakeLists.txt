@@ -1,0 +1,6 @@
+# The build machine's half of the bare-metal image's test (firmware/baremetal): writes the
+# scene the image compiles in and compares the image's torques with the same cycles run
+# here. .ci/cross-arm-none-eabi runs both around the image under qemu-system-arm.
+add_executable(ergolift-baremetal-scene baremetal_scene.cpp)
+target_include_directories(ergolift-baremetal-scene PRIVATE ${PROJECT_SOURCE_DIR}/firmware/baremetal/include)
+target_link_libraries(ergolift-baremetal-scene PRIVATE ergolift_controller_paper ergolift_config)
