@@ -1,5 +1,7 @@
 // ergolift-qp: solves one QP instance dumped in the text format of README.md and prints
-// the status, objective, iterations, KKT residuals, active set and solution.
+// the status, objective, iterations, KKT residuals, active set and solution. A problem the
+// dual method cannot answer alone (a Hessian tiny against the data) gets proximal steps
+// (ProximalQpSolver); the "proximal" line says how many.
 //
 // Exit status: 0 optimal, 1 the solver reported another status, 2 bad arguments or file.
 
@@ -8,7 +10,7 @@
 #include <cstring>
 #include <string>
 
-#include "ergolift/qp/dense_qp_solver.hpp"
+#include "ergolift/qp/proximal_qp_solver.hpp"
 #include "ergolift/qp_file/problem_file.hpp"
 
 namespace {
@@ -70,7 +72,7 @@ int main(int argc, char** argv) {
   const int n = problem.num_variables();
   const int n_eq = problem.num_equalities();
   const int n_ineq = problem.num_inequalities();
-  ergolift::qp::DenseQpSolver<D, D, D> solver(n, n_eq, n_ineq);
+  ergolift::qp::ProximalQpSolver<D, D, D> solver(n, n_eq, n_ineq);
   if (max_iterations >= 0) solver.settings().max_iterations = max_iterations;
   ergolift::qp::Result<D, D, D> result;
   result.resize(n, n_eq, n_ineq);
@@ -84,6 +86,11 @@ int main(int argc, char** argv) {
                  ergolift::qp_file::invalid_input_reason(problem).c_str());
   std::printf("objective   %.17g\n", result.objective);
   std::printf("iterations  %d\n", result.iterations);
+  if (solver.proximal_steps() == 0) {
+    std::printf("proximal    none\n");
+  } else {
+    std::printf("proximal    %d steps, rho %.3e\n", solver.proximal_steps(), solver.rho());
+  }
   std::printf("kkt         stationarity %.3e  primal %.3e  dual %.3e  complementarity %.3e\n",
               result.kkt.stationarity, result.kkt.primal_feasibility, result.kkt.dual_feasibility,
               result.kkt.complementarity);

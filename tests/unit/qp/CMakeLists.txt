@@ -1,7 +1,8 @@
 # Solver tests: one executable, several translation units (they build in parallel). The
 # "paper size" tests take the size of the controller's QP from the generated paper scenario
 # (paper_qp_sizes.hpp), hence ergolift_gen_paper.
-add_executable(test_qp_solver test_qp_random.cpp test_qp_cases.cpp test_qp_warm_start.cpp)
+add_executable(test_qp_solver test_qp_random.cpp test_qp_cases.cpp test_qp_warm_start.cpp
+                              test_qp_proximal.cpp)
 target_link_libraries(test_qp_solver PRIVATE ergolift_core ergolift_gen_paper
                       ergolift_test_random_qp ergolift_test_heap_counter GTest::gtest_main)
 target_compile_definitions(test_qp_solver PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
@@ -17,5 +18,10 @@ add_test(NAME ergolift_qp.solves_dumped_file
          COMMAND ergolift-qp ${CMAKE_CURRENT_SOURCE_DIR}/data/two_variables.qp)
 set_tests_properties(ergolift_qp.solves_dumped_file PROPERTIES
                      PASS_REGULAR_EXPRESSION "status +optimal \\(0\\)")
+# An LP written as a QP (H = 1e-30·I): the proximal steps make it optimal at (6, 5, −10).
+add_test(NAME ergolift_qp.solves_an_lp_with_a_tiny_hessian
+         COMMAND ergolift-qp ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_hessian_lp.qp)
+set_tests_properties(ergolift_qp.solves_an_lp_with_a_tiny_hessian PROPERTIES
+                     PASS_REGULAR_EXPRESSION "status +optimal \\(0\\).*proximal +[1-9][0-9]* steps.*\nx +6 5 -10\n")
 add_test(NAME ergolift_qp.rejects_missing_file COMMAND ergolift-qp /nonexistent/problem.qp)
 set_tests_properties(ergolift_qp.rejects_missing_file PROPERTIES WILL_FAIL TRUE)
