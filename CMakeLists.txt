@@ -13,14 +13,23 @@ endif()
 # Tuning for the machine the build runs on. Off for cross builds (toolchains/ turn it off).
 option(ERGOLIFT_NATIVE "Tune for the build machine (-march=native)" ON)
 option(ERGOLIFT_BUILD_TESTS "Build tests and benchmarks" ON)
+# Only the robot computer's side, for cross builds (toolchains/): firmware/, shared/ and the
+# firmware's tests (ERGOLIFT_TEST_SET=firmware); not the generator nor the host programs and
+# their libraries (NLopt, MuJoCo...). The build machine's generator and ergolift-can-plan,
+# from ERGOLIFT_HOST_BIN, write the kernels and the drives' table.
+option(ERGOLIFT_FIRMWARE_ONLY "Build only the robot computer's side (cross builds)" OFF)
 # The readers' libFuzzer fuzzers with AddressSanitizer and UndefinedBehaviorSanitizer, in a
 # tree of their own built with clang (.ci/fuzz): every library is instrumented for them.
 option(ERGOLIFT_FUZZ "Build the fuzzers of every reader (clang, libFuzzer)" OFF)
-# "all" every test; "sanitize" the unit, parser and HIL tests the sanitizer build runs.
-set(ERGOLIFT_TEST_SET "all" CACHE STRING "Which tests to build: all or sanitize")
-set_property(CACHE ERGOLIFT_TEST_SET PROPERTY STRINGS all sanitize)
-if(NOT ERGOLIFT_TEST_SET MATCHES "^(all|sanitize)$")
-  message(FATAL_ERROR "ERGOLIFT_TEST_SET: expected all or sanitize, got '${ERGOLIFT_TEST_SET}'")
+# "all" every test; "sanitize" the unit, parser and HIL tests the sanitizer build runs;
+# "firmware" those of them that test the robot computer's side (cross builds).
+set(ERGOLIFT_TEST_SET "all" CACHE STRING "Which tests to build: all, sanitize or firmware")
+set_property(CACHE ERGOLIFT_TEST_SET PROPERTY STRINGS all sanitize firmware)
+if(NOT ERGOLIFT_TEST_SET MATCHES "^(all|sanitize|firmware)$")
+  message(FATAL_ERROR "ERGOLIFT_TEST_SET: expected all, sanitize or firmware, got '${ERGOLIFT_TEST_SET}'")
+endif()
+if(ERGOLIFT_FIRMWARE_ONLY AND NOT ERGOLIFT_TEST_SET STREQUAL "firmware")
+  message(FATAL_ERROR "ERGOLIFT_FIRMWARE_ONLY builds only the tests of ERGOLIFT_TEST_SET=firmware")
 endif()
 # Where the third-party reference models live (read-only, never copied into the repository).
 set(ERGOLIFT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH
@@ -53,17 +62,51 @@ if(ERGOLIFT_FUZZ)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(urdfdom REQUIRED)
+if(NOT ERGOLIFT_FIRMWARE_ONLY)
+  find_package(urdfdom REQUIRED)
+endif()
 find_package(yaml-cpp REQUIRED)
+
+if(ERGOLIFT_FIRMWARE_ONLY)
+  # The programs that run at build time are the build machine's, never the target's.
+  set(ERGOLIFT_HOST_BIN "${CMAKE_SOURCE_DIR}/build/bin" CACHE PATH
+      "A native build's bin/ with ergolift-codegen and ergolift-can-plan")
+  set(ERGOLIFT_CODEGEN ${ERGOLIFT_HOST_BIN}/ergolift-codegen)
+  set(ERGOLIFT_CORE ergolift_core)
+  set(ERGOLIFT_CAN_PLAN ${ERGOLIFT_HOST_BIN}/ergolift-can-plan)
+  foreach(tool IN ITEMS ${ERGOLIFT_CODEGEN} ${ERGOLIFT_CAN_PLAN})
+    if(NOT EXISTS ${tool})
+      message(FATAL_ERROR "${tool} not found: build the build machine's first "
+                          "(cmake --build build --target ergolift-codegen ergolift-can-plan) "
+                          "or set ERGOLIFT_HOST_BIN")
+    endif()
+  endforeach()
+endif()
 
 include(codegen/AddSubdirectories.cmake)
 include(codegen/ErgoliftGenerate.cmake)
 
 add_subdirectory(shared)
-add_subdirectory(codegen)
+if(NOT ERGOLIFT_FIRMWARE_ONLY)
+  add_subdirectory(codegen)
+endif()
 add_subdirectory(firmware)
-add_subdirectory(host)
+if(NOT ERGOLIFT_FIRMWARE_ONLY)
+  add_subdirectory(host)
+endif()
 add_subdirectory(models)
+
+if(ERGOLIFT_FIRMWARE_ONLY)
+  # The robot computer's programs; the CMake package is the build machine's (its generator).
+  add_custom_target(ergolift_programs DEPENDS ergolift-rt ergolift-can-plan)
+  include(GNUInstallDirs)
+  install(TARGETS ergolift-rt ergolift-can-plan)
+  if(ERGOLIFT_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  return()
+endif()
 
 # Every program of build/bin/ and nothing else: what the main job builds (.ci/main).
 add_custom_target(ergolift_programs DEPENDS ergolift ergolift-sim ergolift-plan ergolift-stream

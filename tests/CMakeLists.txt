@@ -7,7 +7,27 @@ set(ERGOLIFT_TEST_DEFINITIONS
     ERGOLIFT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     ERGOLIFT_REFERENCE_DIR="${ERGOLIFT_REFERENCE_DIR}")
 
-if(ERGOLIFT_TEST_SET STREQUAL "sanitize")
+# A test that starts one of the project's programs through the shell names it with this
+# prefix: in a cross build the program runs under the emulator too (qemu-user follows no exec).
+set(ERGOLIFT_TEST_LAUNCHER "")
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " ERGOLIFT_TEST_LAUNCHER)
+  string(APPEND ERGOLIFT_TEST_LAUNCHER " ")
+endif()
+
+if(ERGOLIFT_TEST_SET STREQUAL "firmware")
+  # The cross builds' tests (ERGOLIFT_FIRMWARE_ONLY, toolchains/): those of the sanitizer's set
+  # that test the robot computer's side, the controller and its estimates, on the target's
+  # processor under the emulator. The simulated drives and the QP files are what the drives'
+  # master and the solver are tested against.
+  add_subdirectory(${PROJECT_SOURCE_DIR}/host/sim/drives ${PROJECT_BINARY_DIR}/host/sim/drives)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/host/qp ${PROJECT_BINARY_DIR}/host/qp)
+  set(firmware_tests support unit/can unit/control unit/estimation unit/heap_counter unit/qp
+      unit/realtime unit/safety unit/scenario hil)
+  foreach(dir IN LISTS firmware_tests)
+    add_subdirectory(${dir})
+  endforeach()
+elseif(ERGOLIFT_TEST_SET STREQUAL "sanitize")
   # The sanitizer build (.ci/sanitize): the unit tests of the readers, the QP, the drives'
   # master, the safety layer, perception and the hand-offs, and the hardware-in-loop replays,
   # not the long simulations, the oracles or the wall-clock tests (their time under the

@@ -22,15 +22,20 @@ ergolift_add_subdirectories()
 # ergolift_generate_drives(NAME <name> SCENARIO <file>): the scenario's drives' table,
 # checked against the bus plan, as ergolift/gen/<name>/drives.hpp of the INTERFACE target
 # ergolift_drives_<name> (drives_table.hpp): what the robot program compiles in instead of
-# reading the scenario file.
+# reading the scenario file. ERGOLIFT_CAN_PLAN: the build machine's ergolift-can-plan in a
+# cross build, where the one built here is the target's.
 function(ergolift_generate_drives)
   cmake_parse_arguments(GEN "" "NAME;SCENARIO" "" ${ARGN})
+  set(can_plan ergolift-can-plan)
+  if(DEFINED ERGOLIFT_CAN_PLAN)
+    set(can_plan ${ERGOLIFT_CAN_PLAN})
+  endif()
   set(root ${CMAKE_BINARY_DIR}/generated/${GEN_NAME}_drives)
   set(header ${root}/ergolift/gen/${GEN_NAME}/drives.hpp)
   add_custom_command(
     OUTPUT ${header}
-    COMMAND ergolift-can-plan ${GEN_SCENARIO} --emit-header ${header} --name ${GEN_NAME} --quiet
-    DEPENDS ergolift-can-plan ${GEN_SCENARIO}
+    COMMAND ${can_plan} ${GEN_SCENARIO} --emit-header ${header} --name ${GEN_NAME} --quiet
+    DEPENDS ${can_plan} ${GEN_SCENARIO}
     COMMENT "Generating the drives' table of scenario ${GEN_NAME}"
     VERBATIM)
   add_custom_target(ergolift_drives_${GEN_NAME}_files DEPENDS ${header})

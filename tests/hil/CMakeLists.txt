@@ -4,9 +4,9 @@
 add_executable(hil_test hil_replay_test.cpp cycle_messages_test.cpp robot_computer_test.cpp
                robot_computer_states_test.cpp)
 target_link_libraries(hil_test PRIVATE ergolift_rt ergolift_controller_paper ergolift_config
-                      ergolift_codegen_lib ergolift_sim_drives ergolift_test_heap_counter ergolift_test_rtsan GTest::gtest_main)
+                      ergolift_sim_drives ergolift_test_heap_counter ergolift_test_rtsan GTest::gtest_main)
 target_compile_definitions(hil_test PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
-  ERGOLIFT_RT_BIN="$<TARGET_FILE:ergolift-rt>"
+  ERGOLIFT_RT_BIN="${ERGOLIFT_TEST_LAUNCHER}$<TARGET_FILE:ergolift-rt>"
   ERGOLIFT_HIL_TRACES="${CMAKE_CURRENT_SOURCE_DIR}/traces")
 add_dependencies(hil_test ergolift-rt)
 gtest_discover_tests(hil_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
@@ -14,11 +14,12 @@ gtest_discover_tests(hil_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 # The benchmark on a trace's own references: the robot in their first posture, every tick
 # solved (exit 0; 3 when a tick failed).
 add_test(NAME hil.bench_on_a_traces_references
-  COMMAND $<TARGET_FILE:ergolift-rt> bench --ticks 2000
+  COMMAND ergolift-rt bench --ticks 2000
           --references ${CMAKE_CURRENT_SOURCE_DIR}/traces/lift_start/references.yaml)
 
-# The sanitizer build stops here: what follows runs on wall-clock periods.
-if(ERGOLIFT_TEST_SET STREQUAL "sanitize")
+# The sanitizer and cross builds stop here: what follows runs on wall-clock periods, with
+# the host's programs.
+if(ERGOLIFT_TEST_SET MATCHES "^(sanitize|firmware)$")
   return()
 endif()
 

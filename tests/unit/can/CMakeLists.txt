@@ -20,6 +20,6 @@ add_executable(test_can_platform
 target_link_libraries(test_can_platform PRIVATE ergolift_platform_can ergolift_sim_drives
                       ergolift_test_heap_counter GTest::gtest_main)
 target_compile_definitions(test_can_platform PRIVATE ${ERGOLIFT_TEST_DEFINITIONS}
-                           ERGOLIFT_CAN_PLAN_BIN="$<TARGET_FILE:ergolift-can-plan>")
+                           ERGOLIFT_CAN_PLAN_BIN="${ERGOLIFT_TEST_LAUNCHER}$<TARGET_FILE:ergolift-can-plan>")
 add_dependencies(test_can_platform ergolift-can-plan)
 gtest_discover_tests(test_can_platform DISCOVERY_TIMEOUT 60)
