@@ -5,14 +5,16 @@
 # what the image compiles in: ergolift-codegen the kernels, ergolift-baremetal-scene
 # (tests/baremetal) the scene. .ci/cross-arm-none-eabi builds it, runs it under
 # qemu-system-arm and compares its torques with the build machine's.
-#   cmake -S firmware/baremetal -B build-arm-none-eabi --toolchain toolchains/arm-none-eabi.cmake \
-#         -DERGOLIFT_HOST_BIN=build/bin
+#   cmake -S firmware/baremetal --preset arm-none-eabi    (CMakePresets.json here: into
+#   build-arm-none-eabi/, with the programs of build/bin; -DERGOLIFT_HOST_BIN=… for others)
 cmake_minimum_required(VERSION 3.25)
 project(ergolift_baremetal LANGUAGES CXX)
 
-if(NOT CMAKE_CROSSCOMPILING)
+if(NOT CMAKE_CROSSCOMPILING OR NOT ERGOLIFT_ARM_CPU_FLAGS)
   message(FATAL_ERROR "firmware/baremetal builds for the target only: --toolchain toolchains/arm-none-eabi.cmake")
 endif()
+add_compile_options(${ERGOLIFT_ARM_CPU_FLAGS})
+add_link_options(${ERGOLIFT_ARM_CPU_FLAGS})
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
