@@ -4,3 +4,8 @@
 add_executable(ergolift-baremetal-scene baremetal_scene.cpp)
 target_include_directories(ergolift-baremetal-scene PRIVATE ${PROJECT_SOURCE_DIR}/firmware/baremetal/include)
 target_link_libraries(ergolift-baremetal-scene PRIVATE ergolift_controller_paper ergolift_config)
+
+# Without the cross compiler too: the scene's lists carry every field the controller reads
+# (the writer refuses a scene whose copy read back from them ticks otherwise).
+add_test(NAME baremetal.scene_lists_are_complete
+  COMMAND ergolift-baremetal-scene header ${CMAKE_CURRENT_BINARY_DIR}/scene.hpp)
