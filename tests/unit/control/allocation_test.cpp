@@ -55,7 +55,7 @@ TEST(ControllerAllocation, AnAllocationInTheTickEndsTheProcessUnderRealtimeSanit
   ASSERT_EQ(controller->activate(scene.inputs), control::ControllerStatus::ok);
   control::ControllerOutputs<S> out;
   EXPECT_DEATH((void)controller->tick(scene.inputs, out),
-               "Real-time violation: intercepted call to real-time unsafe function `malloc`");
+               "call to real-time unsafe function `malloc`");
 }
 #endif
 

@@ -5,6 +5,8 @@
 // cycle run inside such scopes in the controller, safety, real-time and HIL tests.
 #include <gtest/gtest.h>
 
+#include <time.h>
+
 #include <cstddef>
 #include <cstdlib>
 #include <mutex>
@@ -22,6 +24,17 @@ void (*volatile release)(void*) = std::free;
 
 void allocate_and_free() { release(allocate(64)); }
 
+void sleep_a_microsecond() {
+  const timespec pause{0, 1000};
+  nanosleep(&pause, nullptr);
+}
+
+#if defined(__has_feature)
+#if __has_feature(realtime_sanitizer)
+#define ERGOLIFT_REALTIME_SANITIZER_BUILD 1
+#endif
+#endif
+
 #ifdef ERGOLIFT_RTSAN
 TEST(RealtimeScope, AnAllocationInsideItEndsTheProcess) {
   EXPECT_DEATH(
@@ -29,7 +42,7 @@ TEST(RealtimeScope, AnAllocationInsideItEndsTheProcess) {
         const RealtimeScope realtime;
         allocate_and_free();
       },
-      "Real-time violation: intercepted call to real-time unsafe function `malloc`");
+      "call to real-time unsafe function `malloc`");
 }
 
 TEST(RealtimeScope, ALockInsideANestedScopeEndsTheProcess) {
@@ -42,7 +55,16 @@ TEST(RealtimeScope, ALockInsideANestedScopeEndsTheProcess) {
         }
         const std::lock_guard<std::mutex> lock(m);  // still inside `outer`
       },
-      "Real-time violation: intercepted call to real-time unsafe function `pthread_mutex_lock`");
+      "call to real-time unsafe function `pthread_mutex_lock`");
+}
+
+TEST(RealtimeScope, ASleepInsideItEndsTheProcess) {
+  EXPECT_DEATH(
+      {
+        const RealtimeScope realtime;
+        sleep_a_microsecond();
+      },
+      "call to real-time unsafe function `nanosleep`");
 }
 
 TEST(RealtimeScope, OutsideItAndInTheBusIoBypassTheSameCallsPass) {
@@ -55,6 +77,15 @@ TEST(RealtimeScope, OutsideItAndInTheBusIoBypassTheSameCallsPass) {
   allocate_and_free();
   SUCCEED();
 }
+#ifdef ERGOLIFT_REALTIME_SANITIZER_BUILD
+// clang's -fsanitize=realtime: the mark alone puts the function in the real-time context.
+void allocate_in_a_nonblocking_function() noexcept ERGOLIFT_NONBLOCKING { allocate_and_free(); }
+
+TEST(RealtimeScope, AnAllocationInANonblockingFunctionEndsTheProcess) {
+  EXPECT_DEATH(allocate_in_a_nonblocking_function(),
+               "call to real-time unsafe function `malloc`");
+}
+#endif
 #else
 TEST(RealtimeScope, RuntimeLinked) {
   GTEST_SKIP() << "built with -DERGOLIFT_RTSAN=OFF: the real-time scopes are not checked";

@@ -99,7 +99,7 @@ class CollaborativeController {
   const Parameters& parameters() const noexcept { return p_; }
   Solver& solver() noexcept { return solver_; }
 
-  TickStatus tick(const Inputs& in, Outputs& out) noexcept;
+  TickStatus tick(const Inputs& in, Outputs& out) noexcept ERGOLIFT_NONBLOCKING;
 
   // The QP of the last tick (for dumps and tests).
   const typename Solver::ProblemType& problem() const noexcept { return problem_; }
@@ -365,7 +365,8 @@ ControllerStatus CollaborativeController<S>::activate(const Inputs& in, double p
 }
 
 template <class S>
-TickStatus CollaborativeController<S>::tick(const Inputs& in, Outputs& out) noexcept {
+TickStatus CollaborativeController<S>::tick(const Inputs& in,
+                                            Outputs& out) noexcept ERGOLIFT_NONBLOCKING {
   const safety::RealtimeScope realtime;
   const std::uint64_t t0 = now();
   if (!active_) return out.status = TickStatus::not_active;

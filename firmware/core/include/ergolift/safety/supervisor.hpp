@@ -124,7 +124,7 @@ class Supervisor {
  public:
   explicit Supervisor(const SupervisorParameters& p = {}) noexcept : p_(p) {}
 
-  Transition step(const CycleFacts& f) noexcept {
+  Transition step(const CycleFacts& f) noexcept ERGOLIFT_NONBLOCKING {
     const RealtimeScope realtime;
     count(f);
     const SupervisorState from = state_;

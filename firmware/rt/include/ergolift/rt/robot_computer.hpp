@@ -101,7 +101,7 @@ class RobotComputer {
 
   // cycle() for callers that took the frames themselves (drives().take()).
   CycleResult step(Phase phase, std::int64_t now_ns, const Inputs& sensors, platform::Transport& t,
-                   const CycleContext& context = {}) noexcept {
+                   const CycleContext& context = {}) noexcept ERGOLIFT_NONBLOCKING {
     const safety::RealtimeScope realtime;
     drives_.update(now_ns);
     CycleResult r;
