@@ -17,13 +17,15 @@ endif()
 
 if(ERGOLIFT_TEST_SET STREQUAL "firmware")
   # The cross builds' tests (ERGOLIFT_FIRMWARE_ONLY, toolchains/): those of the sanitizer's set
-  # that test the robot computer's side, the controller and its estimates, on the target's
+  # that test the robot computer's side, and the robot's own estimates, on the target's
   # processor under the emulator. The simulated drives and the QP files are what the drives'
-  # master and the solver are tested against.
+  # master and the solver are tested against. Not unit/control: its second generated
+  # controller and its paper test are the most expensive compiles of the tree, and the HIL
+  # replays already compare every command of the paper controller's ticks.
   add_subdirectory(${PROJECT_SOURCE_DIR}/host/sim/drives ${PROJECT_BINARY_DIR}/host/sim/drives)
   add_subdirectory(${PROJECT_SOURCE_DIR}/host/qp ${PROJECT_BINARY_DIR}/host/qp)
-  set(firmware_tests support unit/can unit/control unit/estimation unit/heap_counter unit/qp
-      unit/realtime unit/safety unit/scenario hil)
+  set(firmware_tests support unit/can unit/estimation unit/heap_counter unit/qp unit/realtime
+      unit/safety unit/scenario hil)
   foreach(dir IN LISTS firmware_tests)
     add_subdirectory(${dir})
   endforeach()
