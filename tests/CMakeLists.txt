@@ -17,15 +17,16 @@ endif()
 
 if(ERGOLIFT_TEST_SET STREQUAL "firmware")
   # The cross builds' tests (ERGOLIFT_FIRMWARE_ONLY, toolchains/): those of the sanitizer's set
-  # that test the robot computer's side, and the robot's own estimates, on the target's
-  # processor under the emulator. The simulated drives and the QP files are what the drives'
-  # master and the solver are tested against. Not unit/control: its second generated
-  # controller and its paper test are the most expensive compiles of the tree, and the HIL
-  # replays already compare every command of the paper controller's ticks.
+  # that test the robot computer's side, on the target's processor under the emulator. The
+  # simulated drives and the QP files are what the drives' master and the solver are tested
+  # against. Not unit/control nor unit/estimation (which uses unit/control's iCub 3 kernels):
+  # their second generated controller and their tests are the most expensive compiles of the
+  # tree, and the HIL replays already compare every command of the paper controller's ticks
+  # on the robot's own estimates.
   add_subdirectory(${PROJECT_SOURCE_DIR}/host/sim/drives ${PROJECT_BINARY_DIR}/host/sim/drives)
   add_subdirectory(${PROJECT_SOURCE_DIR}/host/qp ${PROJECT_BINARY_DIR}/host/qp)
-  set(firmware_tests support unit/can unit/estimation unit/heap_counter unit/qp unit/realtime
-      unit/safety unit/scenario hil)
+  set(firmware_tests support unit/can unit/heap_counter unit/qp unit/realtime unit/safety
+      unit/scenario hil)
   foreach(dir IN LISTS firmware_tests)
     add_subdirectory(${dir})
   endforeach()
