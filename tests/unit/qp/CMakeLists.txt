@@ -1,12 +1,17 @@
 # Solver tests: one executable, several translation units (they build in parallel). The
 # "paper size" tests take the size of the controller's QP from the generated paper scenario
 # (paper_qp_sizes.hpp), hence ergolift_gen_paper.
-add_executable(test_qp_solver test_qp_random.cpp test_qp_cases.cpp test_qp_warm_start.cpp
-                              test_qp_proximal.cpp)
-target_link_libraries(test_qp_solver PRIVATE ergolift_core ergolift_gen_paper
-                      ergolift_test_random_qp ergolift_test_heap_counter GTest::gtest_main)
-target_compile_definitions(test_qp_solver PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
-gtest_discover_tests(test_qp_solver DISCOVERY_TIMEOUT 60)
+# Not in the cross builds' set: its four files of instantiations at the controller's size
+# are the longest compile there, and the HIL replays solve the controller's own QPs on the
+# target; the file tests and ergolift-qp's known answers below run there.
+if(NOT ERGOLIFT_TEST_SET STREQUAL "firmware")
+  add_executable(test_qp_solver test_qp_random.cpp test_qp_cases.cpp test_qp_warm_start.cpp
+                                test_qp_proximal.cpp)
+  target_link_libraries(test_qp_solver PRIVATE ergolift_core ergolift_gen_paper
+                        ergolift_test_random_qp ergolift_test_heap_counter GTest::gtest_main)
+  target_compile_definitions(test_qp_solver PRIVATE ${ERGOLIFT_TEST_DEFINITIONS})
+  gtest_discover_tests(test_qp_solver DISCOVERY_TIMEOUT 60)
+endif()
 
 add_executable(test_qp_file test_qp_file.cpp)
 target_link_libraries(test_qp_file PRIVATE ergolift_qp_file ergolift_gen_paper
