@@ -9,3 +9,6 @@ target_link_libraries(ergolift-baremetal-scene PRIVATE ergolift_controller_paper
 # (the writer refuses a scene whose copy read back from them ticks otherwise).
 add_test(NAME baremetal.scene_lists_are_complete
   COMMAND ergolift-baremetal-scene header ${CMAKE_CURRENT_BINARY_DIR}/scene.hpp)
+add_test(NAME baremetal.scene_writer_answers_help COMMAND ergolift-baremetal-scene --help)
+set_tests_properties(baremetal.scene_writer_answers_help PROPERTIES
+                     PASS_REGULAR_EXPRESSION "^usage: ergolift-baremetal-scene header FILE")

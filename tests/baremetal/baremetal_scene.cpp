@@ -306,15 +306,21 @@ int compare(const std::string& path, double tolerance) {
   return ok ? 0 : 1;
 }
 
-int usage() {
-  std::cerr << "usage: ergolift-baremetal-scene header FILE\n"
-               "       ergolift-baremetal-scene compare FILE [--tolerance REL]\n";
-  return 2;
+int usage(std::ostream& out = std::cerr, int status = 2) {
+  out << "usage: ergolift-baremetal-scene header FILE\n"
+         "       ergolift-baremetal-scene compare FILE [--tolerance REL]\n"
+         "header: writes the bare-metal image's scene (the paper scenario standing, ten ticks'\n"
+         "inputs) to FILE; compare: checks the image's console output in FILE against the same\n"
+         "cycles run here, to REL of the tick's largest torque (default 1e-9).\n";
+  return status;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    return usage(std::cout, 0);
+  }
   if (argc < 3) return usage();
   const std::string command = argv[1], path = argv[2];
   if (command == "header" && argc == 3) return write_header(path);
