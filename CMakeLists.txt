@@ -74,13 +74,8 @@ if(ERGOLIFT_FIRMWARE_ONLY)
   set(ERGOLIFT_CODEGEN ${ERGOLIFT_HOST_BIN}/ergolift-codegen)
   set(ERGOLIFT_CORE ergolift_core)
   set(ERGOLIFT_CAN_PLAN ${ERGOLIFT_HOST_BIN}/ergolift-can-plan)
-  foreach(tool IN ITEMS ${ERGOLIFT_CODEGEN} ${ERGOLIFT_CAN_PLAN})
-    if(NOT EXISTS ${tool})
-      message(FATAL_ERROR "${tool} not found: build the build machine's first "
-                          "(cmake --build build --target ergolift-codegen ergolift-can-plan) "
-                          "or set ERGOLIFT_HOST_BIN")
-    endif()
-  endforeach()
+  include(toolchains/HostPrograms.cmake)
+  ergolift_require_host_programs(ergolift-codegen ergolift-can-plan)
 endif()
 
 include(codegen/AddSubdirectories.cmake)

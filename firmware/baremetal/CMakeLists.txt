@@ -31,13 +31,8 @@ set(ERGOLIFT_HOST_BIN "${ERGOLIFT_ROOT}/build/bin" CACHE PATH
 set(ERGOLIFT_CODEGEN ${ERGOLIFT_HOST_BIN}/ergolift-codegen)
 set(ERGOLIFT_SCENE_WRITER ${ERGOLIFT_HOST_BIN}/ergolift-baremetal-scene)
 set(ERGOLIFT_CORE ergolift_core)
-foreach(tool IN ITEMS ${ERGOLIFT_CODEGEN} ${ERGOLIFT_SCENE_WRITER})
-  if(NOT EXISTS ${tool})
-    message(FATAL_ERROR "${tool} not found: build the build machine's first "
-                        "(cmake --build build --target ergolift-codegen ergolift-baremetal-scene) "
-                        "or set ERGOLIFT_HOST_BIN")
-  endif()
-endforeach()
+include(${ERGOLIFT_ROOT}/toolchains/HostPrograms.cmake)
+ergolift_require_host_programs(ergolift-codegen ergolift-baremetal-scene)
 
 find_program(ERGOLIFT_ARM_SIZE arm-none-eabi-size REQUIRED)
 
